@@ -9,6 +9,7 @@ mod joint;
 #[allow(clippy::module_inception)]
 mod model;
 mod moving_tree;
+mod wrap;
 
 pub use builder::{BodySpec, CoordinateSpec, JointSpec, ModelBuilder, MuscleSpec, PointSpec};
 pub use data::Data;
@@ -19,5 +20,7 @@ pub use model::{
     Body, BodyId, Coordinate, CoordinateId, CoordinateKind, Joint, JointId, Model, Muscle,
     MuscleCapacity, MuscleId, Point, PointId, PointKind, RangeViolation,
 };
+
+pub use wrap::{Quadrant, WrapObject, WrapShape};
 
 pub(crate) use joint::evaluate_joint;

@@ -1,0 +1,51 @@
+//! Wrap surfaces: smooth bodies a muscle path may curve over instead of running straight through
+//! bone (Delp et al. 2007, *IEEE Trans. Biomed. Eng.* 54(11), OpenSim's `WrapObject`). A surface is
+//! fixed on a body; a muscle opts in through a [`PathWrap`] naming it.
+
+use super::BodyId;
+use crate::spatial::{Transform, Vec3};
+
+/// The shape of a wrap surface in its own frame (origin at its centre).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WrapShape {
+    /// A sphere of the given radius, m.
+    Sphere { radius: f64 },
+    /// A cylinder along the surface frame's Z axis, centred on the origin; radius and full length, m.
+    Cylinder { radius: f64, length: f64 },
+    /// An ellipsoid with the given semi-axes along X, Y and Z, m.
+    Ellipsoid { semi_axes: Vec3 },
+    /// A torus in the XY plane around Z: the tube's radius (`inner_radius`) and the distance from
+    /// the centre to the tube's centre line (`outer_radius`), m.
+    Torus {
+        inner_radius: f64,
+        outer_radius: f64,
+    },
+}
+
+/// Which side of a surface a path may wrap over (OpenSim's `quadrant`): everywhere, or only where
+/// the given surface-frame coordinate (0 = X, 1 = Y, 2 = Z) is positive or negative.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Quadrant {
+    /// Any side.
+    #[default]
+    All,
+    /// Only where the coordinate along this axis is ≥ 0.
+    Positive(usize),
+    /// Only where the coordinate along this axis is ≤ 0.
+    Negative(usize),
+}
+
+/// A wrap surface fixed on a body.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WrapObject {
+    /// Name, unique among wrap objects.
+    pub name: String,
+    /// The body it is fixed to.
+    pub body: BodyId,
+    /// Pose of the surface frame in the body frame.
+    pub pose: Transform,
+    /// Its shape.
+    pub shape: WrapShape,
+    /// The side the path may wrap over.
+    pub quadrant: Quadrant,
+}
