@@ -111,7 +111,8 @@ fn run(
         if let Some(axis) = tree.coordinate_axis[j] {
             // Revolute about a coordinate axis: λT = (P_R R_a(q), P_t); its S = (e_a, 0) and
             // c_J = 0 are constant, written once by `Data::new`.
-            let (sin, cos) = q[joint.q_start].sin_cos();
+            // One shared argument reduction for both (std's `sin_cos` reduces twice).
+            let (sin, cos) = libm::sincos(q[joint.q_start]);
             let offset = &tree.carrier_offset[j];
             let translation_only = tree.carrier_offset_is_translation[j];
             let local = Transform {
