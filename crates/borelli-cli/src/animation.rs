@@ -6,14 +6,16 @@
 
 use std::fmt::Write as _;
 
-use borelli_core::model::{BodyId, Data, JointKind, Model, PointKind};
+use borelli_core::kinematics::path_point_position;
+use borelli_core::model::{BodyId, Data, JointKind, Model, MuscleId, PathPointKind, PointKind};
 use borelli_core::spatial::Vec3;
 
-/// A point fixed on a body, in its body frame.
+/// Where a drawn point is: fixed on a body (in its body frame), or a conditional or moving point
+/// of a muscle path, placed at each pose.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Anchor {
-    body: BodyId,
-    local: Vec3,
+enum Anchor {
+    Fixed { body: BodyId, local: Vec3 },
+    Path { muscle: MuscleId, index: usize },
 }
 
 /// What is drawn, as indices into the anchors whose positions each frame records.
@@ -51,7 +53,7 @@ impl Skeleton {
         for j in model.joints() {
             let c = add(
                 &mut s,
-                Anchor {
+                Anchor::Fixed {
                     body: j.child,
                     local: j.child_offset.translation,
                 },
@@ -76,7 +78,7 @@ impl Skeleton {
             }
             let to = add(
                 &mut s,
-                Anchor {
+                Anchor::Fixed {
                     body: p.body,
                     local: p.location,
                 },
@@ -85,19 +87,24 @@ impl Skeleton {
                 s.bones.push((from, to));
             }
         }
-        for m in model.muscles() {
-            let path = m
+        for (m, muscle) in model.muscles().iter().enumerate() {
+            let path = muscle
                 .path
                 .iter()
-                .map(|&id| {
-                    let p = model.point(id);
-                    add(
-                        &mut s,
-                        Anchor {
+                .enumerate()
+                .map(|(index, pp)| {
+                    let p = model.point(pp.point);
+                    let anchor = match pp.kind {
+                        PathPointKind::Fixed => Anchor::Fixed {
                             body: p.body,
                             local: p.location,
                         },
-                    )
+                        _ => Anchor::Path {
+                            muscle: MuscleId(m),
+                            index,
+                        },
+                    };
+                    add(&mut s, anchor)
                 })
                 .collect();
             s.muscles.push(path);
@@ -106,7 +113,7 @@ impl Skeleton {
             let p = model.point(id);
             add(
                 &mut s,
-                Anchor {
+                Anchor::Fixed {
                     body: p.body,
                     local: p.location,
                 },
@@ -115,11 +122,23 @@ impl Skeleton {
         s
     }
 
-    /// Positions in ground of every anchor, from the poses of the last forward-kinematics call.
-    pub fn positions(&self, data: &Data) -> Vec<Vec3> {
+    /// Positions in ground of every anchor, from the poses of the last forward-kinematics call. A
+    /// conditional path point out of its range sits on the active point before it (after it, for
+    /// the origin), so that its two segments draw as one.
+    pub fn positions(&self, model: &Model, data: &Data) -> Vec<Vec3> {
         self.anchors
             .iter()
-            .map(|a| data.body_pose(a.body).transform_point(&a.local))
+            .map(|a| match *a {
+                Anchor::Fixed { body, local } => data.body_pose(body).transform_point(&local),
+                Anchor::Path { muscle, index } => {
+                    let at = |k| path_point_position(model, data, muscle, k);
+                    let n = model.muscle(muscle).path.len();
+                    at(index)
+                        .or_else(|| (0..index).rev().find_map(at))
+                        .or_else(|| (index + 1..n).find_map(at))
+                        .map_or(Vec3::zeros(), |p| p.position)
+                }
+            })
             .collect()
     }
 }

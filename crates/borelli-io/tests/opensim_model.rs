@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 
 use approx::assert_relative_eq;
 use borelli_core::kinematics::{forward_kinematics, point_position};
-use borelli_core::model::{Data, PointKind};
+use borelli_core::model::{Data, PathPointKind, PointKind};
 use borelli_core::muscle::{CurveSet, TendonModel};
 use borelli_io::opensim::{
     read_ik_setup_file, read_osim_file, read_osim_str, read_storage_file, read_trc_file,
@@ -88,9 +88,9 @@ fn arm26_has_three_bodies_two_coordinates_and_six_thelen_muscles_with_the_files_
     assert_eq!(curves.lengthening_plateau, 1.8);
     let tri_model = &model.muscles()[model.muscle_id("TRIlong").unwrap().0];
     assert_eq!(tri_model.capacity.max_isometric_force, Some(798.52));
-    assert_eq!(model.point(tri_model.path[0]).name, "TRIlong-P1");
+    assert_eq!(model.point(tri_model.path[0].point).name, "TRIlong-P1");
     assert_eq!(
-        model.point(tri_model.path[0]).kind,
+        model.point(tri_model.path[0].point).kind,
         PointKind::MuscleAttachment
     );
 }
@@ -152,39 +152,49 @@ fn gait2354_has_23_coordinates_54_muscles_39_markers_and_weighs_72_6_kg() {
     assert_eq!(motion("pelvis_tx"), MotionType::Translational);
     let med_gas = gait.muscles.iter().find(|m| m.name == "med_gas_r").unwrap();
     assert_eq!(med_gas.parameters.max_isometric_force, 2500.0);
-    // The conditional P2 is left out: origin P1 on the femur, insertion P3 on the calcaneus.
+    // Origin P1 on the femur, the conditional P2, insertion P3 on the calcaneus.
     assert_eq!(
         model.muscles()[model.muscle_id("med_gas_r").unwrap().0]
             .path
             .len(),
-        2
+        3
     );
 }
 
+// The file writes the range −45° to 10° rounded to 6 decimals.
+#[allow(clippy::approx_constant)]
 #[test]
-fn gait2354_warnings_name_its_twelve_conditional_and_four_moving_path_points() {
+fn gait2354_reads_its_twelve_conditional_and_four_moving_path_points() {
     let Some(gait) = gait2354() else { return };
-    assert_eq!(count(&gait, "ConditionalPathPoint"), 12);
-    assert_eq!(count(&gait, "MovingPathPoint"), 4);
-    assert_eq!(count(&gait, "Wrap"), 0);
-    let names = |kind: &str| -> Vec<String> {
-        gait.warnings
+    let model = &gait.model;
+    let kinds = |conditional: bool| -> Vec<String> {
+        model
+            .muscles()
             .iter()
-            .filter(|w| w.component.starts_with(kind))
-            .map(|w| w.component.clone())
+            .flat_map(|m| &m.path)
+            .filter(|p| match p.kind {
+                PathPointKind::Conditional { .. } => conditional,
+                PathPointKind::Moving { .. } => !conditional,
+                PathPointKind::Fixed => false,
+            })
+            .map(|p| model.point(p.point).name.clone())
             .collect()
     };
-    assert!(names("ConditionalPathPoint").contains(&"ConditionalPathPoint 'med_gas_r-P2'".into()));
-    assert!(names("MovingPathPoint").contains(&"MovingPathPoint 'rect_fem_r-P3'".into()));
-    let conditional = gait
-        .warnings
-        .iter()
-        .find(|w| w.component == "ConditionalPathPoint 'med_gas_r-P2'")
-        .unwrap();
-    assert!(conditional
-        .message
-        .contains("/jointset/knee_r/knee_angle_r"));
-    assert_eq!(gait.warnings.len(), 12 + 4 + 1);
+    assert_eq!(kinds(true).len(), 12);
+    assert_eq!(kinds(false).len(), 4);
+    assert!(kinds(false).contains(&"rect_fem_r-P3".to_string()));
+    let med_gas = &model.muscles()[model.muscle_id("med_gas_r").unwrap().0];
+    let PathPointKind::Conditional { coordinate, range } = med_gas.path[1].kind else {
+        panic!("med_gas_r-P2 is not conditional: {:?}", med_gas.path[1]);
+    };
+    assert_eq!(model.point(med_gas.path[1].point).name, "med_gas_r-P2");
+    assert_eq!(model.coordinate(coordinate).name, "knee_angle_r");
+    assert_eq!(range, [-0.785398, 0.174533]);
+    // No path point is left out or frozen any more: the one warning left is not about paths.
+    assert_eq!(count(&gait, "ConditionalPathPoint"), 0);
+    assert_eq!(count(&gait, "MovingPathPoint"), 0);
+    assert_eq!(count(&gait, "Wrap"), 0);
+    assert_eq!(gait.warnings.len(), 1, "{:?}", gait.warnings);
 }
 
 /// The knee's translations are splines of its angle (gait2354's `knee_r` spatial transform):

@@ -630,7 +630,7 @@ fn report(
     let mut frames = Vec::with_capacity(n);
     for q in &run.q {
         forward_kinematics(model, &mut data, q)?;
-        frames.push(skeleton.positions(&data));
+        frames.push(skeleton.positions(model, &data));
     }
     let animation = animation::render_svg(&Animation {
         title: format!("{title}, {n} samples, {} s", num(settings.duration, 2)),

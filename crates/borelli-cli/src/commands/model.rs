@@ -4,7 +4,7 @@ use std::io::Write as _;
 
 use anyhow::Result;
 use borelli_core::kinematics::{mobility, MobilityFormula};
-use borelli_core::model::{Model, PointKind};
+use borelli_core::model::{Model, PathPointKind, PointKind};
 use borelli_io::model_file::write_model;
 use clap::{Args, Subcommand};
 use serde_json::{json, Value};
@@ -315,10 +315,34 @@ fn info_report(model: &Model) -> Report {
         let path: Vec<&str> = m
             .path
             .iter()
-            .map(|&p| model.point(p).name.as_str())
+            .map(|p| model.point(p.point).name.as_str())
             .collect();
-        muscles.push(vec![m.name.clone(), path.join(" → ")]);
-        muscles_json.push(json!({"name": m.name, "path": path}));
+        let shown: Vec<String> = m
+            .path
+            .iter()
+            .zip(&path)
+            .map(|(p, name)| match &p.kind {
+                PathPointKind::Fixed => name.to_string(),
+                PathPointKind::Conditional { coordinate, range } => format!(
+                    "{name} (while {} in [{}, {}])",
+                    model.coordinate(*coordinate).name,
+                    num(range[0], 4),
+                    num(range[1], 4)
+                ),
+                PathPointKind::Moving { .. } => format!("{name} (moving)"),
+            })
+            .collect();
+        let kinds: Vec<&str> = m
+            .path
+            .iter()
+            .map(|p| match p.kind {
+                PathPointKind::Fixed => "fixed",
+                PathPointKind::Conditional { .. } => "conditional",
+                PathPointKind::Moving { .. } => "moving",
+            })
+            .collect();
+        muscles.push(vec![m.name.clone(), shown.join(" → ")]);
+        muscles_json.push(json!({"name": m.name, "path": path, "point_kinds": kinds}));
     }
 
     let mut tables = vec![summary, bodies, joints, coords];

@@ -357,7 +357,7 @@ fn evaluate(model: &Model, skeleton: &Skeleton, t: JointSamples) -> Result<Resul
             ids.map(|m| muscle_angle(model, &data, m).unwrap_or(f64::NAN))
                 .collect(),
         );
-        r.frames.push(skeleton.positions(&data));
+        r.frames.push(skeleton.positions(model, &data));
         r.q.push(q);
     }
     Ok(r)

@@ -100,6 +100,9 @@ fn run(
     ground_acceleration: Motion,
 ) {
     let tree = &model.tree;
+    if world_poses {
+        data.q.copy_from_slice(q);
+    }
     if a.is_some() {
         data.body_acceleration[0] = ground_acceleration;
     }

@@ -20,6 +20,7 @@ pub use mobility::{
 };
 pub use muscle::{
     moment_arm_geometric, moment_arms, muscle_angle, muscle_length, muscle_line_of_action,
+    muscle_path, path_point_position, PathPosition,
 };
 pub use points::{
     body_angular_velocity, centre_of_mass_acceleration, centre_of_mass_position,

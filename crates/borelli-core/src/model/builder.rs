@@ -3,8 +3,9 @@ use std::collections::HashMap;
 use super::error::ModelError;
 use super::joint::JointKind;
 use super::model::{
-    Body, BodyId, Coordinate, CoordinateId, CoordinateKind, Joint, JointId, Model, Muscle,
-    MuscleCapacity, MuscleId, Point, PointId, PointKind,
+    Body, BodyId, Coordinate, CoordinateId, CoordinateKind, Joint, JointId, LocationFunction,
+    Model, MovingLocation, Muscle, MuscleCapacity, MuscleId, PathPoint, PathPointKind, Point,
+    PointId, PointKind,
 };
 use crate::spatial::{Mat3, Transform, Vec3};
 
@@ -134,20 +135,46 @@ pub struct PointSpec {
     pub kind: PointKind,
 }
 
+/// A point of a muscle path by name: the named point and how it takes part, its coordinates
+/// named too.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathPointSpec {
+    /// Point name.
+    pub point: String,
+    /// Fixed, conditional or moving.
+    pub kind: PathPointKind<String>,
+}
+
+impl PathPointSpec {
+    /// A point fixed on its body.
+    pub fn fixed(point: impl Into<String>) -> Self {
+        PathPointSpec {
+            point: point.into(),
+            kind: PathPointKind::Fixed,
+        }
+    }
+}
+
 /// A muscle path through named points, origin first, insertion last.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MuscleSpec {
     /// Unique name.
     pub name: String,
-    /// Point names from origin to insertion.
-    pub path: Vec<String>,
+    /// Path points from origin to insertion.
+    pub path: Vec<PathPointSpec>,
     /// How much force the muscle can make.
     pub capacity: MuscleCapacity,
 }
 
 impl MuscleSpec {
-    /// A muscle through the named points with no capacity data.
+    /// A muscle through the named points, all fixed, with no capacity data.
     pub fn new(name: impl Into<String>, path: Vec<String>) -> Self {
+        MuscleSpec::through(name, path.into_iter().map(PathPointSpec::fixed).collect())
+    }
+
+    /// A muscle through the given path points (fixed, conditional or moving), with no capacity
+    /// data.
+    pub fn through(name: impl Into<String>, path: Vec<PathPointSpec>) -> Self {
         MuscleSpec {
             name: name.into(),
             path,
@@ -429,25 +456,31 @@ impl ModelBuilder {
         let mut muscles = Vec::new();
         let mut muscle_index = HashMap::new();
         for m in &self.muscles {
-            if m.path.len() < 2 {
+            let always = m
+                .path
+                .iter()
+                .filter(|p| !matches!(p.kind, PathPointKind::Conditional { .. }))
+                .count();
+            if always < 2 {
                 return Err(ModelError::ShortPath {
                     muscle: m.name.clone(),
-                    count: m.path.len(),
+                    count: always,
                 });
             }
             let path = m
                 .path
                 .iter()
                 .map(|p| {
-                    point_index
-                        .get(p)
-                        .copied()
-                        .ok_or_else(|| ModelError::UnknownPoint {
+                    let point = point_index.get(&p.point).copied().ok_or_else(|| {
+                        ModelError::UnknownPoint {
                             item: format!("muscle '{}'", m.name),
-                            point: p.clone(),
-                        })
+                            point: p.point.clone(),
+                        }
+                    })?;
+                    let kind = path_point_kind(&m.name, p, &coordinate_index, &coordinates)?;
+                    Ok(PathPoint { point, kind })
                 })
-                .collect::<Result<Vec<_>, _>>()?;
+                .collect::<Result<Vec<_>, ModelError>>()?;
             if muscle_index
                 .insert(m.name.clone(), MuscleId(muscles.len()))
                 .is_some()
@@ -527,6 +560,85 @@ fn preorder(joints: &[JointSpec]) -> Vec<usize> {
         }
     }
     out
+}
+
+/// Resolves the coordinate names of a path point and checks its range, frame and functions.
+fn path_point_kind(
+    muscle: &str,
+    spec: &PathPointSpec,
+    index: &HashMap<String, CoordinateId>,
+    coordinates: &[Coordinate],
+) -> Result<PathPointKind, ModelError> {
+    let bad = |what: String| ModelError::BadValue {
+        item: format!("muscle '{muscle}', path point '{}'", spec.point),
+        what,
+    };
+    let coordinate = |name: &String| -> Result<CoordinateId, ModelError> {
+        let id = *index
+            .get(name)
+            .ok_or_else(|| bad(format!("coordinate '{name}' does not exist")))?;
+        if coordinates[id.0].q_index.is_none() {
+            return Err(bad(format!(
+                "coordinate '{name}' is a rotation-vector component, not a configuration entry"
+            )));
+        }
+        Ok(id)
+    };
+    Ok(match &spec.kind {
+        PathPointKind::Fixed => PathPointKind::Fixed,
+        PathPointKind::Conditional {
+            coordinate: c,
+            range,
+        } => {
+            let [lo, hi] = *range;
+            if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+                return Err(bad(format!(
+                    "range [{lo}, {hi}] must be finite with min ≤ max"
+                )));
+            }
+            PathPointKind::Conditional {
+                coordinate: coordinate(c)?,
+                range: *range,
+            }
+        }
+        PathPointKind::Moving(moving) => {
+            let MovingLocation { frame, location } = &**moving;
+            let r = &frame.rotation;
+            if !finite3(&frame.translation)
+                || r.iter().any(|x| !x.is_finite())
+                || (r.transpose() * r - Mat3::identity()).abs().max() > 1e-6
+                || r.determinant() < 0.0
+            {
+                return Err(bad(
+                    "its frame is not a finite proper rigid transform".into()
+                ));
+            }
+            let resolve = |axis: &str, l: &LocationFunction<String>| {
+                l.function
+                    .validate()
+                    .map_err(|what| bad(format!("{axis} location: {what}")))?;
+                let wanted = usize::from(l.coordinate.is_some());
+                if l.function.arity() != wanted {
+                    return Err(bad(format!(
+                        "the {axis} location function reads {} coordinate(s) but {wanted} is given",
+                        l.function.arity()
+                    )));
+                }
+                Ok(LocationFunction {
+                    coordinate: l.coordinate.as_ref().map(coordinate).transpose()?,
+                    function: l.function.clone(),
+                })
+            };
+            PathPointKind::Moving(Box::new(MovingLocation {
+                frame: *frame,
+                location: [
+                    resolve("x", &location[0])?,
+                    resolve("y", &location[1])?,
+                    resolve("z", &location[2])?,
+                ],
+            }))
+        }
+    })
 }
 
 fn validate_capacity(muscle: &str, c: &MuscleCapacity) -> Result<(), ModelError> {

@@ -50,6 +50,9 @@ pub struct Data {
     pub(crate) ddq: Vec<f64>,
     /// Two 3 × nv point-Jacobian buffers for path (muscle) kinematics.
     pub(crate) path_jacobians: [nalgebra::DMatrix<f64>; 2],
+    /// The configuration of the last pass that placed the bodies in ground (len nq): conditional
+    /// and moving path points read their coordinates from it.
+    pub(crate) q: Vec<f64>,
 }
 
 impl Data {
@@ -93,6 +96,7 @@ impl Data {
                 nalgebra::DMatrix::zeros(3, model.nv()),
                 nalgebra::DMatrix::zeros(3, model.nv()),
             ],
+            q: model.default_configuration(),
         }
     }
 
@@ -106,6 +110,12 @@ impl Data {
         } else {
             self.body_pose[c].compose(&self.pose_in_carrier[body.0])
         }
+    }
+
+    /// The configuration (len nq, rad and m) of the last forward-kinematics call, the default
+    /// configuration before the first.
+    pub fn configuration(&self) -> &[f64] {
+        &self.q
     }
 
     /// Twist of a body in its own frame (angular rad/s, linear m/s of the body origin), from the

@@ -45,7 +45,10 @@ pub enum ModelError {
     /// A coordinate range with min above max, or a default outside it.
     #[error("coordinate '{coordinate}': {what}")]
     BadRange { coordinate: String, what: String },
-    /// A muscle with fewer than two path points.
-    #[error("muscle '{muscle}': a path needs an origin and an insertion (found {count} point(s))")]
+    /// A muscle with fewer than two path points that are always active (not conditional).
+    #[error(
+        "muscle '{muscle}': a path needs an origin and an insertion (found {count} point(s) that \
+         are always active)"
+    )]
     ShortPath { muscle: String, count: usize },
 }

@@ -11,14 +11,17 @@ mod model;
 mod moving_tree;
 mod wrap;
 
-pub use builder::{BodySpec, CoordinateSpec, JointSpec, ModelBuilder, MuscleSpec, PointSpec};
+pub use builder::{
+    BodySpec, CoordinateSpec, JointSpec, ModelBuilder, MuscleSpec, PathPointSpec, PointSpec,
+};
 pub use data::Data;
 pub use error::ModelError;
 pub use function::CoordinateFunction;
 pub use joint::{quaternion_rotation, CustomJoint, JointKind, TransformAxis};
 pub use model::{
-    Body, BodyId, Coordinate, CoordinateId, CoordinateKind, Joint, JointId, Model, Muscle,
-    MuscleCapacity, MuscleId, Point, PointId, PointKind, RangeViolation,
+    Body, BodyId, Coordinate, CoordinateId, CoordinateKind, Joint, JointId, LocationFunction,
+    Model, MovingLocation, Muscle, MuscleCapacity, MuscleId, PathPoint, PathPointKind, Point,
+    PointId, PointKind, RangeViolation, CONDITIONAL_RANGE_TOLERANCE,
 };
 
 pub use wrap::{Quadrant, WrapObject, WrapShape};

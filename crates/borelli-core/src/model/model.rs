@@ -147,13 +147,67 @@ pub struct Point {
     pub kind: PointKind,
 }
 
+/// OpenSim's `ConditionalPathPoint` tolerance: a point is active while its coordinate lies within
+/// `[lo − 1e-5, hi + 1e-5]` (`ConditionalPathPoint::isActive`).
+pub const CONDITIONAL_RANGE_TOLERANCE: f64 = 1e-5;
+
+/// How a point of a muscle path takes part in it (OpenSim's `PathPoint`, `ConditionalPathPoint`
+/// and `MovingPathPoint`, Delp et al. 1990). `C` names coordinates: a [`CoordinateId`] in a
+/// [`Model`], a name in a [`super::MuscleSpec`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum PathPointKind<C = CoordinateId> {
+    /// Fixed at the point's location on its body.
+    Fixed,
+    /// Fixed at the point's location, but part of the path only while `coordinate` lies in
+    /// `range` (rad or m, widened by [`CONDITIONAL_RANGE_TOLERANCE`]): the path length jumps
+    /// when it switches.
+    Conditional {
+        /// The coordinate that switches the point.
+        coordinate: C,
+        /// `[lo, hi]`, rad or m.
+        range: [f64; 2],
+    },
+    /// On its body at `frame · (x, y, z)` with each of x, y, z (m) a function of one coordinate
+    /// or a constant; the point's own `location` is where it lies in the default configuration.
+    Moving(Box<MovingLocation<C>>),
+}
+
+/// Where a moving path point lies: `frame · (x, y, z)` in its body frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MovingLocation<C = CoordinateId> {
+    /// Pose in the body frame of the frame the functions are given in.
+    pub frame: Transform,
+    /// The functions for x, y and z.
+    pub location: [LocationFunction<C>; 3],
+}
+
+/// One component of a moving path point's location: `function(coordinate)`, m, or a constant
+/// when `coordinate` is `None` (and the function reads none).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocationFunction<C = CoordinateId> {
+    /// The coordinate the function reads.
+    pub coordinate: Option<C>,
+    /// The function, m.
+    pub function: super::CoordinateFunction,
+}
+
+/// A point of a muscle path: a named point of the model and how it takes part.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathPoint {
+    /// The named point (its body, and its location unless it moves).
+    pub point: PointId,
+    /// Fixed, conditional or moving.
+    pub kind: PathPointKind,
+}
+
 /// A muscle as a line path: origin, optional via points, insertion (NotesBook §3, massless cable).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Muscle {
     /// Name, unique among muscles.
     pub name: String,
-    /// Path points from origin to insertion.
-    pub path: Vec<PointId>,
+    /// Path points from origin to insertion, the conditional ones included: the path at a pose
+    /// runs through the active ones ([`crate::kinematics::muscle_path`]).
+    pub path: Vec<PathPoint>,
     /// How much force the muscle can make.
     pub capacity: MuscleCapacity,
 }

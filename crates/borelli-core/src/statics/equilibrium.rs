@@ -15,7 +15,7 @@ use std::ops::Range;
 use nalgebra::{DMatrix, DVector};
 
 use super::{ExternalLoad, StaticsError, Wrench};
-use crate::model::{BodyId, Data, JointId, Model};
+use crate::model::{BodyId, Data, JointId, Model, MuscleId};
 use crate::spatial::Vec3;
 
 /// Which joints to analyse and what loads to include.
@@ -133,11 +133,14 @@ pub fn equilibrium(
         });
     }
     let mut muscle_unit = vec![vec![Wrench::default(); nm]; nj];
-    for (m, muscle) in model.muscles().iter().enumerate() {
-        for w in muscle.path.windows(2) {
-            let (a, b) = (model.point(w[0]), model.point(w[1]));
-            let pa = data.body_pose(a.body).transform_point(&a.location);
-            let pb = data.body_pose(b.body).transform_point(&b.location);
+    for muscle in (0..nm).map(MuscleId) {
+        let m = muscle.0;
+        let mut previous: Option<crate::kinematics::PathPosition> = None;
+        for b in crate::kinematics::muscle_path(model, data, muscle) {
+            let Some(a) = previous.replace(b) else {
+                continue;
+            };
+            let (pa, pb) = (a.position, b.position);
             let d = pb - pa;
             if a.body == b.body || d.norm() < 1e-12 {
                 continue;

@@ -221,15 +221,12 @@ pub fn classify_lever(
     // Generalized force per unit force at p: f · (v₀ + ω × p), the moment about the axis for a hinge.
     let per_unit = |f: &Vec3, p: &Vec3| f.dot(&(twist.linear + omega.cross(p)));
 
-    let path = &model.muscle(muscle).path;
-    let position = |k: usize| {
-        let point = model.point(path[k]);
-        data.body_pose(point.body).transform_point(&point.location)
-    };
+    let path: Vec<_> = crate::kinematics::muscle_path(model, data, muscle).collect();
+    let position = |k: usize| path[k].position;
     let mut effort_point = None;
     let mut effort_moment = 0.0;
     for k in 0..path.len() {
-        if !on_lever(model.point(path[k]).body) {
+        if !on_lever(path[k].body) {
             continue;
         }
         let p = position(k);
@@ -242,7 +239,7 @@ pub fn classify_lever(
             if d.norm() > 1e-12 {
                 pull += d.normalize();
             }
-            if effort_point.is_none() && !on_lever(model.point(path[nb]).body) {
+            if effort_point.is_none() && !on_lever(path[nb].body) {
                 effort_point = Some(p);
             }
         }

@@ -3,7 +3,8 @@
 use std::fmt::Write;
 
 use borelli_core::model::{
-    Coordinate, CoordinateFunction, CoordinateKind, JointKind, Model, PointKind, TransformAxis,
+    Coordinate, CoordinateFunction, CoordinateKind, JointKind, Model, PathPointKind, PointKind,
+    TransformAxis,
 };
 use borelli_core::spatial::{Mat3, Transform, Vec3};
 
@@ -101,8 +102,23 @@ fn write_all(model: &Model, out: &mut String) -> std::fmt::Result {
     for muscle in model.muscles() {
         writeln!(out, "\n[[muscles]]")?;
         writeln!(out, "name = {}", string(&muscle.name))?;
-        let path = muscle.path.iter().map(|&p| string(&model.point(p).name));
+        let path = muscle
+            .path
+            .iter()
+            .map(|p| string(&model.point(p.point).name));
         writeln!(out, "path = {}", list(path))?;
+        for p in &muscle.path {
+            let what = match p.kind {
+                PathPointKind::Fixed => continue,
+                PathPointKind::Conditional { .. } => "conditional",
+                PathPointKind::Moving { .. } => "moving",
+            };
+            writeln!(
+                out,
+                "# path point {} is {what} in the source model; a model file keeps it fixed",
+                string(&model.point(p.point).name)
+            )?;
+        }
         let c = &muscle.capacity;
         if let Some(a) = c.pcsa {
             writeln!(out, "pcsa_cm2 = {}", number(a * 1e4))?;

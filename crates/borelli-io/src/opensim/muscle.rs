@@ -3,7 +3,11 @@
 
 use std::collections::HashSet;
 
-use borelli_core::model::{ModelBuilder, MuscleCapacity, MuscleSpec, PointKind, PointSpec};
+use borelli_core::model::CoordinateFunction;
+use borelli_core::model::{
+    LocationFunction, ModelBuilder, MovingLocation, MuscleCapacity, MuscleSpec, PathPointKind,
+    PathPointSpec, PointKind, PointSpec,
+};
 use borelli_core::muscle::{
     ActivationDynamics, CurveSet, DeGroote2016Curves, MuscleTendonParameters, TendonModel,
     Thelen2003Curves, DE_GROOTE_2016_TANH_STEEPNESS,
@@ -13,7 +17,7 @@ use roxmltree::Node;
 
 use super::error::OpenSimFileError;
 use super::function::read_function;
-use super::model::{objects, resolve_path, Reader};
+use super::model::{objects, resolve_path, CoordinateRef, Reader};
 use super::xml::child;
 
 /// Which OpenSim muscle class a muscle is.
@@ -59,12 +63,13 @@ pub struct OsimMuscle {
 /// Reads the `ForceSet`: every `*Muscle` becomes a model muscle through the points of its path
 /// that the core represents, and an [`OsimMuscle`]; every other force is a warning.
 ///
-/// Path points: a `PathPoint` is a muscle attachment point at its `location` in its
+/// Path points: each becomes a muscle attachment point at its `location` in its
 /// `socket_parent_frame`, named as in the file (or `muscle/point` when that name is taken). A
-/// `ConditionalPathPoint` is left out, with a warning naming it, its coordinate and range. A
-/// `MovingPathPoint` is fixed where its location functions put it at the default values of their
-/// coordinates, with a warning. Each `PathWrap` is a warning naming its wrap object. A muscle left
-/// with fewer than two points is not added, with a warning.
+/// `PathPoint` is fixed; a `ConditionalPathPoint` takes part while its `socket_coordinate` lies in
+/// its `range`; a `MovingPathPoint` moves with the coordinates of its `x_location`, `y_location`
+/// and `z_location` functions (its point's location is where it lies at their default values).
+/// Each `PathWrap` is a warning naming its wrap object. A muscle left with fewer than two points
+/// that are always active is not added, with a warning.
 pub(super) fn read_force_set(
     reader: &mut Reader,
     model: Node,
@@ -85,25 +90,35 @@ pub(super) fn read_force_set(
         reader.place(&name, force);
         let muscle = muscle(reader, force, name.clone())?;
         let points = path_points(reader, force, &name, point_names)?;
-        if points.len() < 2 {
+        let always = points
+            .iter()
+            .filter(|(_, k)| !matches!(k, PathPointKind::Conditional { .. }))
+            .count();
+        if always < 2 {
             reader.warn(
                 force,
                 format!(
-                    "is not added to the model: only {} of its path points can be represented",
-                    points.len()
+                    "is not added to the model: only {always} of its path points are always \
+                     active and can be represented"
                 ),
             );
             continue;
         }
-        let path = points.iter().map(|p| p.name.clone()).collect();
-        for point in points {
+        let mut path = Vec::with_capacity(points.len());
+        for (point, kind) in points {
+            path.push(PathPointSpec {
+                point: point.name.clone(),
+                kind,
+            });
             builder.add_point(point);
         }
-        builder.add_muscle(MuscleSpec::new(name, path).with_capacity(MuscleCapacity {
-            pcsa: None,
-            max_isometric_force: Some(muscle.parameters.max_isometric_force),
-            pennation_angle: muscle.parameters.pennation_at_optimum,
-        }));
+        builder.add_muscle(
+            MuscleSpec::through(name, path).with_capacity(MuscleCapacity {
+                pcsa: None,
+                max_isometric_force: Some(muscle.parameters.max_isometric_force),
+                pennation_angle: muscle.parameters.pennation_at_optimum,
+            }),
+        );
         muscles.push(muscle);
     }
     Ok(muscles)
@@ -218,14 +233,14 @@ fn muscle(reader: &mut Reader, node: Node, name: String) -> Result<OsimMuscle, O
     })
 }
 
-/// The representable points of a muscle's path, origin first; warnings for the others and for
-/// its wraps.
+/// The representable points of a muscle's path, origin first, each with how it takes part;
+/// warnings for the others and for its wraps.
 fn path_points(
     reader: &mut Reader,
     node: Node,
     muscle: &str,
     point_names: &mut HashSet<String>,
-) -> Result<Vec<PointSpec>, OpenSimFileError> {
+) -> Result<Vec<(PointSpec, PathPointKind<String>)>, OpenSimFileError> {
     let xml = reader.xml;
     let Some(path) = child(node, "GeometryPath") else {
         return Ok(Vec::new());
@@ -237,39 +252,29 @@ fn path_points(
         let tag = point.tag_name().name();
         let name = reader.name(point)?;
         let socket = xml.required(point, "socket_parent_frame", "a path point")?;
-        let (body, pose) = reader.frame_in_body(&format!("{owner}/{name}"), &socket, point)?;
-        let location = match tag {
-            "PathPoint" => reader.vec3(point, "location")?.unwrap_or_else(Vec3::zeros),
+        let point_owner = format!("{owner}/{name}");
+        let (body, pose) = reader.frame_in_body(&point_owner, &socket, point)?;
+        let location = reader.vec3(point, "location")?.unwrap_or_else(Vec3::zeros);
+        let (location, kind) = match tag {
+            "PathPoint" => (location, PathPointKind::Fixed),
             "ConditionalPathPoint" => {
-                let coordinate = xml
-                    .text_of(point, "socket_coordinate")
-                    .map_or_else(|| "?".to_string(), |(_, c)| c);
-                let range = xml
-                    .text_of(point, "range")
-                    .map_or_else(|| "?".to_string(), |(_, r)| r);
-                reader.warn(
-                    point,
-                    format!(
-                        "of muscle '{muscle}' is left out of its path: Borelli's paths have no \
-                         points that take part only while a coordinate ({coordinate}) lies in a \
-                         range ({range})"
-                    ),
-                );
-                continue;
+                let coordinate =
+                    coordinate_socket(reader, point, &point_owner, "socket_coordinate")?;
+                let (lo, hi) =
+                    xml.pair(point, "range")?
+                        .ok_or_else(|| OpenSimFileError::Missing {
+                            at: xml.at(point),
+                            what: format!("<range> of ConditionalPathPoint '{name}'"),
+                        })?;
+                (
+                    location,
+                    PathPointKind::Conditional {
+                        coordinate: coordinate.name,
+                        range: [lo, hi],
+                    },
+                )
             }
-            "MovingPathPoint" => {
-                let location = moving_location(reader, point, &format!("{owner}/{name}"))?;
-                reader.warn(
-                    point,
-                    format!(
-                        "of muscle '{muscle}' is fixed at ({:.6}, {:.6}, {:.6}) m in its frame, \
-                         where it lies at the default values of its coordinates: Borelli's \
-                         path points do not move with coordinates",
-                        location.x, location.y, location.z
-                    ),
-                );
-                location
-            }
+            "MovingPathPoint" => moving_point(reader, point, &point_owner, location, pose)?,
             other => {
                 reader.warn(
                     point,
@@ -285,12 +290,15 @@ fn path_points(
         };
         point_names.insert(point_name.clone());
         reader.place(&point_name, point);
-        points.push(PointSpec {
-            name: point_name,
-            body,
-            location: pose.transform_point(&location),
-            kind: PointKind::MuscleAttachment,
-        });
+        points.push((
+            PointSpec {
+                name: point_name,
+                body,
+                location: pose.transform_point(&location),
+                kind: PointKind::MuscleAttachment,
+            },
+            kind,
+        ));
     }
     for wrap in objects(path, "PathWrapSet") {
         let object = xml
@@ -307,36 +315,78 @@ fn path_points(
     Ok(points)
 }
 
-/// A `MovingPathPoint`'s location at the default values of the coordinates its `x_location`,
-/// `y_location` and `z_location` functions read.
-fn moving_location(reader: &Reader, node: Node, owner: &str) -> Result<Vec3, OpenSimFileError> {
+/// The coordinate a path point's `<tag>` socket names, by component path (relative to `owner`)
+/// or, as older files write it, by name.
+fn coordinate_socket(
+    reader: &Reader,
+    node: Node,
+    owner: &str,
+    tag: &str,
+) -> Result<CoordinateRef, OpenSimFileError> {
     let xml = reader.xml;
-    let mut location = reader.vec3(node, "location")?.unwrap_or_else(Vec3::zeros);
-    for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+    let socket = xml.required(node, tag, "a path point")?;
+    let path = resolve_path(owner, &socket);
+    reader
+        .coordinates
+        .get(&path)
+        .or_else(|| reader.coordinates.values().find(|c| c.name == socket))
+        .cloned()
+        .ok_or_else(|| OpenSimFileError::Invalid {
+            at: xml.at(child(node, tag).unwrap_or(node)),
+            expected: "the path of a coordinate".into(),
+            found: format!("'{socket}'"),
+        })
+}
+
+/// A `MovingPathPoint`: its `x_location`, `y_location` and `z_location` functions of the
+/// coordinates their sockets name (a missing function keeps that component of `location`), in
+/// the frame at `pose` on its body; and where it lies at the coordinates' default values.
+fn moving_point(
+    reader: &Reader,
+    node: Node,
+    owner: &str,
+    location: Vec3,
+    pose: borelli_core::spatial::Transform,
+) -> Result<(Vec3, PathPointKind<String>), OpenSimFileError> {
+    let xml = reader.xml;
+    let read = |i: usize,
+                axis: &str|
+     -> Result<(LocationFunction<String>, f64), OpenSimFileError> {
         let Some(function_node) = child(node, &format!("{axis}_location"))
             .and_then(|l| l.children().find(Node::is_element))
         else {
-            continue;
+            let function = CoordinateFunction::Constant { value: location[i] };
+            return Ok((
+                LocationFunction {
+                    coordinate: None,
+                    function,
+                },
+                location[i],
+            ));
         };
         let function = read_function(xml, function_node)?;
-        let value = if function.arity() == 0 {
-            function.evaluate(&[], &mut [])
+        let (coordinate, value) = if function.arity() == 0 {
+            (None, function.evaluate(&[], &mut []))
         } else {
-            let tag = format!("socket_{axis}_coordinate");
-            let socket = xml.required(node, &tag, "a MovingPathPoint")?;
-            let path = resolve_path(owner, &socket);
-            let coordinate = reader
-                .coordinates
-                .get(&path)
-                .or_else(|| reader.coordinates.values().find(|c| c.name == socket))
-                .ok_or_else(|| OpenSimFileError::Invalid {
-                    at: xml.at(child(node, &tag).unwrap_or(node)),
-                    expected: "the path of a coordinate".into(),
-                    found: format!("'{socket}'"),
-                })?;
-            function.evaluate(&[coordinate.default_value], &mut [0.0])
+            let c = coordinate_socket(reader, node, owner, &format!("socket_{axis}_coordinate"))?;
+            let value = function.evaluate(&[c.default_value], &mut [0.0]);
+            (Some(c.name), value)
         };
-        location[i] = value;
-    }
-    Ok(location)
+        Ok((
+            LocationFunction {
+                coordinate,
+                function,
+            },
+            value,
+        ))
+    };
+    let ((x, x0), (y, y0), (z, z0)) = (read(0, "x")?, read(1, "y")?, read(2, "z")?);
+    let at_default = Vec3::new(x0, y0, z0);
+    Ok((
+        at_default,
+        PathPointKind::Moving(Box::new(MovingLocation {
+            frame: pose,
+            location: [x, y, z],
+        })),
+    ))
 }
