@@ -9,6 +9,7 @@ mod mobility;
 mod muscle;
 mod points;
 mod singularity;
+pub mod wrap;
 
 pub use error::KinematicsError;
 pub use forward::{
