@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Borelli against OpenSim 4.6: gait2354's muscle-tendon lengths and moment arms over a sweep of poses.
+"""Borelli against OpenSim 4.6: gait2354's and arm26's muscle-tendon lengths and moment arms over sweeps of poses.
 
     bench/opensim_muscle_paths.py [--fixtures DIR] [--write-reference]
 
@@ -10,7 +10,9 @@ each pose of a sweep over the hip, knee and ankle coordinates of both legs
 - with OpenSim: `Muscle.getLength` and `Muscle.computeMomentArm` about each of those coordinates;
 - with Borelli: the `muscle_paths` example of borelli-io (`muscle_length`, `moment_arms`);
 
-and prints the largest difference of each. With `--write-reference` it also writes OpenSim's
+and prints the largest difference of each. The same for arm26 (`arm26.osim`, whose paths wrap
+over cylinders and ellipsoids) over elbow flexion from 0 to 130° in 5° steps, moment arms about the
+elbow and shoulder. With `--write-reference` it also writes OpenSim's
 numbers for the first 10 poses and the muscles with conditional or moving points to
 `crates/borelli-io/tests/data/gait2354_path_reference.json`, which `tests/opensim_muscle_paths.rs`
 checks Borelli against.
@@ -18,6 +20,7 @@ checks Borelli against.
 
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -79,7 +82,7 @@ def poses():
     return out
 
 
-def opensim_paths(model_path, sweep):
+def opensim_paths(model_path, sweep, about=COORDINATES):
     import opensim
 
     opensim.Logger.setLevelString("error")
@@ -88,7 +91,7 @@ def opensim_paths(model_path, sweep):
         state = model.initSystem()
     coordinates = model.getCoordinateSet()
     muscles = model.getMuscles()
-    out = {muscles.get(i).getName(): {"length": [], "moment_arms": {c: [] for c in COORDINATES}}
+    out = {muscles.get(i).getName(): {"length": [], "moment_arms": {c: [] for c in about}}
            for i in range(muscles.getSize())}
     for pose in sweep:
         for name, value in pose.items():
@@ -98,14 +101,14 @@ def opensim_paths(model_path, sweep):
             muscle = muscles.get(i)
             entry = out[muscle.getName()]
             entry["length"].append(muscle.getLength(state))
-            for c in COORDINATES:
+            for c in about:
                 entry["moment_arms"][c].append(muscle.computeMomentArm(state, coordinates.get(c)))
     return out
 
 
-def borelli_paths(model_path, sweep, scratch):
+def borelli_paths(model_path, sweep, scratch, about=COORDINATES):
     request = Path(scratch) / "poses.json"
-    request.write_text(json.dumps({"coordinates": COORDINATES, "poses": sweep}))
+    request.write_text(json.dumps({"coordinates": about, "poses": sweep}))
     done = subprocess.run(
         ["cargo", "run", "--release", "-q", "-p", "borelli-io", "--example", "muscle_paths", "--",
          str(model_path), str(request)],
@@ -114,23 +117,8 @@ def borelli_paths(model_path, sweep, scratch):
     return json.loads(done.stdout)["muscles"]
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument(
-        "--fixtures", type=Path, default=REPO.parent / "shared" / "fixtures" / "opensim"
-    )
-    parser.add_argument("--write-reference", action="store_true")
-    args = parser.parse_args()
-    model_path = args.fixtures / "gait2354" / "subject01_simbody.osim"
-    if not model_path.exists():
-        model_path = REPO.parent.parent / "shared" / "fixtures" / "opensim" / "gait2354" / model_path.name
-    ensure_venv()
-    sweep = poses()
-    with tempfile.TemporaryDirectory() as scratch:
-        # OpenSim opens opensim.log in the working directory: keep it in the scratch folder.
-        os.chdir(scratch)
-        theirs = opensim_paths(model_path, sweep)
-        ours = borelli_paths(model_path, sweep, scratch)
+def largest_differences(theirs, ours):
+    """The largest length and moment-arm differences, each with where it is."""
     worst_length, worst_arm = (0.0, ""), (0.0, "")
     for name, entry in theirs.items():
         for k, value in enumerate(entry["length"]):
@@ -142,10 +130,48 @@ def main():
                 d = abs(ours[name]["moment_arms"][c][k] - value)
                 if d > worst_arm[0]:
                     worst_arm = (d, f"{name} about {c}, pose {k}")
-    print(f"gait2354: {len(theirs)} muscles, {len(sweep)} poses, moment arms about "
-          f"{len(COORDINATES)} coordinates")
+    return worst_length, worst_arm
+
+
+def report(worst_length, worst_arm):
     print(f"  largest length difference      {worst_length[0]:.3e} m ({worst_length[1]})")
     print(f"  largest moment-arm difference  {worst_arm[0]:.3e} m ({worst_arm[1]})")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument(
+        "--fixtures", type=Path, default=REPO.parent / "shared" / "fixtures" / "opensim"
+    )
+    parser.add_argument("--write-reference", action="store_true")
+    args = parser.parse_args()
+    fixtures = args.fixtures
+    if not (fixtures / "gait2354").exists():
+        fixtures = REPO.parent.parent / "shared" / "fixtures" / "opensim"
+    model_path = fixtures / "gait2354" / "subject01_simbody.osim"
+    arm_path = fixtures / "arm26" / "arm26.osim"
+    ensure_venv()
+    sweep = poses()
+    elbow = [{"r_elbow_flex": math.radians(5 * k)} for k in range(27)]
+    arm_about = ["r_shoulder_elev", "r_elbow_flex"]
+    with tempfile.TemporaryDirectory() as scratch:
+        # OpenSim opens opensim.log in the working directory: keep it in the scratch folder.
+        os.chdir(scratch)
+        theirs = opensim_paths(model_path, sweep)
+        ours = borelli_paths(model_path, sweep, scratch)
+        arm_theirs = opensim_paths(arm_path, elbow, arm_about)
+        arm_ours = borelli_paths(arm_path, elbow, scratch, arm_about)
+    print(f"gait2354: {len(theirs)} muscles, {len(sweep)} poses, moment arms about "
+          f"{len(COORDINATES)} coordinates")
+    report(*largest_differences(theirs, ours))
+    print(f"arm26: {len(arm_theirs)} muscles (wrapping), elbow flexion 0 to 130 deg in 5 deg steps, "
+          "moment arms about the shoulder and elbow")
+    report(*largest_differences(arm_theirs, arm_ours))
+    for name in arm_theirs:
+        length = max(abs(a - b) for a, b in zip(arm_theirs[name]["length"], arm_ours[name]["length"]))
+        arm = max(abs(a - b) for c in arm_about for a, b in
+                  zip(arm_theirs[name]["moment_arms"][c], arm_ours[name]["moment_arms"][c]))
+        print(f"    {name:8} length {length:.2e} m, moment arm {arm:.2e} m")
     if args.write_reference:
         reference = {
             "source": "OpenSim 4.6 Muscle.getLength and Muscle.computeMomentArm, "

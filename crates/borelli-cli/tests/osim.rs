@@ -9,7 +9,7 @@ use serde_json::Value;
 mod shared;
 
 #[test]
-fn model_info_of_arm26_lists_its_coordinates_and_warns_once_per_wrap() {
+fn model_info_of_arm26_lists_its_coordinates_and_the_surfaces_its_muscles_wrap_over() {
     let Some(path) = shared::shared_file("fixtures/opensim/arm26/arm26.osim") else {
         return;
     };
@@ -29,8 +29,15 @@ fn model_info_of_arm26_lists_its_coordinates_and_warns_once_per_wrap() {
         .collect();
     assert_eq!(names, ["r_shoulder_elev", "r_elbow_flex"]);
     assert_eq!(v["muscles"].as_array().unwrap().len(), 6);
-    assert_eq!(stderr.matches("WrapCylinder 'TRI'").count(), 1, "{stderr}");
-    assert_eq!(stderr.matches("warning: ").count(), 12, "{stderr}");
+    let tri_long = &v["muscles"][0];
+    assert_eq!(tri_long["name"], "TRIlong");
+    assert_eq!(
+        tri_long["wraps"],
+        serde_json::json!(["TRI", "TRIlonghh", "TRIlongglen"])
+    );
+    // The wraps are read: the one warning left names the unclamped coordinates.
+    assert_eq!(stderr.matches("warning: ").count(), 1, "{stderr}");
+    assert!(stderr.contains("not clamped"), "{stderr}");
 
     let table = Command::new(env!("CARGO_BIN_EXE_borelli"))
         .args(["model", "info", &path])

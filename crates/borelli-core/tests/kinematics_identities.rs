@@ -143,9 +143,9 @@ fn moment_arms_are_minus_length_derivatives_and_match_r_cross_u() {
             let mut e = vec![0.0; model.nv()];
             e[k] = 1.0;
             forward_kinematics(&model, &mut data, &moved(&model, &q, &e, h)).unwrap();
-            let lp = muscle_length(&model, &data, m);
+            let lp = muscle_length(&model, &mut data, m);
             forward_kinematics(&model, &mut data, &moved(&model, &q, &e, -h)).unwrap();
-            let lm = muscle_length(&model, &data, m);
+            let lm = muscle_length(&model, &mut data, m);
             assert!(
                 (arms[k] + (lp - lm) / (2.0 * h)).abs() < 1e-6,
                 "seed {seed} dof {k}"
@@ -158,9 +158,13 @@ fn moment_arms_are_minus_length_derivatives_and_match_r_cross_u() {
                 kind,
                 JointKind::Revolute { .. } | JointKind::Prismatic { .. }
             ) {
-                let g =
-                    moment_arm_geometric(&model, &data, m, borelli_core::model::CoordinateId(k))
-                        .unwrap();
+                let g = moment_arm_geometric(
+                    &model,
+                    &mut data,
+                    m,
+                    borelli_core::model::CoordinateId(k),
+                )
+                .unwrap();
                 assert!(
                     (g - arms[k]).abs() < 1e-10,
                     "seed {seed} coordinate {k}: r×u {g} vs −∂L/∂q {}",

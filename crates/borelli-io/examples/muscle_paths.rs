@@ -69,7 +69,7 @@ fn run() -> Result<Value, Box<dyn std::error::Error>> {
         }
         forward_kinematics(&model, &mut data, &q)?;
         for m in 0..n {
-            lengths[m].push(muscle_length(&model, &data, MuscleId(m)));
+            lengths[m].push(muscle_length(&model, &mut data, MuscleId(m)));
             moment_arms(&model, &mut data, MuscleId(m), &mut arms)?;
             for (series, c) in moment[m].iter_mut().zip(&about) {
                 series.push(arms[model.coordinate(*c).v_index]);

@@ -8,8 +8,9 @@ use std::sync::OnceLock;
 
 use approx::assert_relative_eq;
 use borelli_core::kinematics::{forward_kinematics, point_position};
-use borelli_core::model::{Data, PathPointKind, PointKind};
+use borelli_core::model::{Data, PathPointKind, PointKind, Quadrant, WrapMethod, WrapShape};
 use borelli_core::muscle::{CurveSet, TendonModel};
+use borelli_core::spatial::Vec3;
 use borelli_io::opensim::{
     read_ik_setup_file, read_osim_file, read_osim_str, read_storage_file, read_trc_file,
     MotionType, OpenSimFileError, OsimModel, OsimMuscleKind,
@@ -96,29 +97,63 @@ fn arm26_has_three_bodies_two_coordinates_and_six_thelen_muscles_with_the_files_
 }
 
 #[test]
-fn arm26_warnings_name_its_four_wrap_surfaces_and_seven_path_wraps() {
+fn arm26_reads_its_four_wrap_surfaces_and_seven_path_wraps() {
     let Some(arm) = arm26() else { return };
-    for warning in &arm.warnings {
-        eprintln!("{warning}");
-    }
-    assert_eq!(count(&arm, "Wrap"), 4);
-    for name in ["TRIlongglen", "TRIlonghh", "BIClonghh", "TRI"] {
-        assert!(
-            arm.warnings
-                .iter()
-                .any(|w| w.component.ends_with(&format!("'{name}'"))),
-            "{name}"
-        );
-    }
-    assert_eq!(count(&arm, "PathWrap"), 7);
-    assert!(arm
-        .warnings
+    let model = &arm.model;
+    let names: Vec<&str> = model
+        .wrap_objects()
         .iter()
-        .any(|w| w.component.starts_with("PathWrap")
-            && w.message.contains("'BIClong' wraps over 'BIClonghh'")));
-    // Plus the one naming the unclamped coordinates.
-    assert_eq!(arm.warnings.len(), 12);
-    assert!(arm.warnings.iter().all(|w| w.at.line_column.is_some()));
+        .map(|w| w.name.as_str())
+        .collect();
+    assert_eq!(names, ["TRIlongglen", "TRIlonghh", "BIClonghh", "TRI"]);
+    let tri = model.wrap_object(model.wrap_object_id("TRI").unwrap());
+    assert_eq!(model.body(tri.body).name, "r_humerus");
+    assert_eq!(
+        tri.shape,
+        WrapShape::Cylinder {
+            radius: 0.016,
+            length: 0.05
+        }
+    );
+    assert_eq!(tri.quadrant, Quadrant::All);
+    assert_eq!(tri.pose.translation, Vec3::new(0.0028, -0.2919, -0.0069));
+    // xyz_body_rotation −0.14015 −0.00628319 0.154985: R = Rx Ry Rz, so R[0][2] = sin θy.
+    assert_relative_eq!(
+        tri.pose.rotation[(0, 2)],
+        (-0.00628319f64).sin(),
+        epsilon = 1e-15
+    );
+    let bic = model.wrap_object(model.wrap_object_id("BIClonghh").unwrap());
+    assert_eq!(
+        bic.shape,
+        WrapShape::Ellipsoid {
+            semi_axes: Vec3::new(0.025, 0.02, 0.02)
+        }
+    );
+    assert_eq!(bic.quadrant, Quadrant::Negative(1));
+    let glen = model.wrap_object(model.wrap_object_id("TRIlongglen").unwrap());
+    assert_eq!(
+        (model.body(glen.body).name.as_str(), glen.quadrant),
+        ("base", Quadrant::Positive(0))
+    );
+
+    let wraps = |name: &str| model.muscle(model.muscle_id(name).unwrap()).wraps.clone();
+    let total: usize = model.muscles().iter().map(|m| m.wraps.len()).sum();
+    assert_eq!(total, 7);
+    let over = |name: &str| -> Vec<String> {
+        wraps(name)
+            .iter()
+            .map(|w| model.wrap_object(w.wrap_object).name.clone())
+            .collect()
+    };
+    assert_eq!(over("TRIlong"), ["TRI", "TRIlonghh", "TRIlongglen"]);
+    // BIClong's range "2 3" (1-based) is its second and third points.
+    assert_eq!(wraps("BIClong")[0].range, Some([1, 2]));
+    assert_eq!(wraps("BIClong")[0].method, WrapMethod::Hybrid);
+    assert_eq!(wraps("TRIlat")[0].range, None);
+    // Only the one naming the unclamped coordinates is left.
+    assert_eq!(arm.warnings.len(), 1, "{:?}", arm.warnings);
+    assert_eq!(count(&arm, "Wrap") + count(&arm, "PathWrap"), 0);
 }
 
 #[test]

@@ -2,9 +2,12 @@
 //! lengths and moment arms against OpenSim 4.6's (`tests/data/gait2354_path_reference.json`,
 //! written by `bench/opensim_muscle_paths.py`; OpenSim gait2354, Delp et al. 1990; CC BY 3.0),
 //! moment arms against finite differences of length, a conditional point switching at its range
-//! edges, and the knee extensors lengthening with knee flexion.
+//! edges, the knee extensors lengthening with knee flexion; and arm26's wrapped paths
+//! shortening (flexors) and lengthening (triceps) with elbow flexion.
 
-use borelli_core::kinematics::{forward_kinematics, moment_arms, muscle_length, muscle_path};
+use borelli_core::kinematics::{
+    active_path_points, forward_kinematics, moment_arms, muscle_length,
+};
 use borelli_core::model::{Data, Model, MuscleId, PathPointKind, CONDITIONAL_RANGE_TOLERANCE};
 use borelli_io::opensim::read_osim_file;
 use serde_json::Value;
@@ -67,7 +70,7 @@ fn gait2354_path_lengths_and_moment_arms_match_opensim_4_6_within_1e_9_m() {
         for (name, entry) in muscles {
             let m = muscle(&model, name);
             let length = entry["length"][k].as_f64().unwrap();
-            let ours = muscle_length(&model, &data, m);
+            let ours = muscle_length(&model, &mut data, m);
             assert!(
                 (ours - length).abs() < 1e-9,
                 "{name}, pose {k}: length {ours} m, OpenSim {length} m"
@@ -150,8 +153,10 @@ fn gait2354_med_gas_conditional_point_switches_at_its_knee_range_edges() {
         let mut at = |knee: f64| {
             q[i] = knee;
             forward_kinematics(&model, &mut data, &q).unwrap();
-            let points: Vec<_> = muscle_path(&model, &data, m).map(|p| p.position).collect();
-            (points, muscle_length(&model, &data, m))
+            let points: Vec<_> = active_path_points(&model, &data, m)
+                .map(|p| p.position)
+                .collect();
+            (points, muscle_length(&model, &mut data, m))
         };
         let (inside, _) = at(edge + outward * 0.5 * tol);
         let (outside, _) = at(edge + outward * 2.0 * tol);
@@ -196,5 +201,45 @@ fn gait2354_rect_fem_and_vas_int_lengthen_with_knee_flexion() {
             "{name}: {} m over 120°",
             lengths[120] - lengths[0]
         );
+    }
+}
+
+/// arm26's paths wrap over its humerus cylinder and ellipsoids: over elbow flexion from 0 to 130°
+/// (1° steps, shoulder at 0) the flexors' lengths fall and the triceps' rise at every step.
+#[test]
+fn arm26_flexors_shorten_and_triceps_lengthen_with_elbow_flexion() {
+    let Some(path) = shared::shared_file("fixtures/opensim/arm26/arm26.osim") else {
+        return;
+    };
+    let model = read_osim_file(path).unwrap().model;
+    let elbow = model.coordinate(model.coordinate_id("r_elbow_flex").unwrap());
+    let i = elbow.q_index.unwrap();
+    let mut data = Data::new(&model);
+    for (name, flexor) in [
+        ("BIClong", true),
+        ("BICshort", true),
+        ("BRA", true),
+        ("TRIlong", false),
+        ("TRIlat", false),
+        ("TRImed", false),
+    ] {
+        let m = muscle(&model, name);
+        let mut q = model.default_configuration();
+        let lengths: Vec<f64> = (0..=130)
+            .map(|deg| {
+                q[i] = f64::from(deg).to_radians();
+                length_at(&model, &mut data, m, &q)
+            })
+            .collect();
+        for (deg, w) in lengths.windows(2).enumerate() {
+            let change = w[1] - w[0];
+            assert!(
+                if flexor { change < 0.0 } else { change > 0.0 },
+                "{name} from {deg}° to {}°: {} m to {} m",
+                deg + 1,
+                w[0],
+                w[1]
+            );
+        }
     }
 }

@@ -341,8 +341,22 @@ fn info_report(model: &Model) -> Report {
                 PathPointKind::Moving { .. } => "moving",
             })
             .collect();
-        muscles.push(vec![m.name.clone(), shown.join(" → ")]);
-        muscles_json.push(json!({"name": m.name, "path": path, "point_kinds": kinds}));
+        let wraps: Vec<&str> = m
+            .wraps
+            .iter()
+            .map(|w| model.wrap_object(w.wrap_object).name.as_str())
+            .collect();
+        let mut row = shown.join(" → ");
+        if !wraps.is_empty() {
+            row.push_str(&format!(" (wraps over {})", wraps.join(", ")));
+        }
+        muscles.push(vec![m.name.clone(), row]);
+        muscles_json.push(json!({
+            "name": m.name,
+            "path": path,
+            "point_kinds": kinds,
+            "wraps": wraps,
+        }));
     }
 
     let mut tables = vec![summary, bodies, joints, coords];

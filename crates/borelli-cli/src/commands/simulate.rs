@@ -350,11 +350,11 @@ fn evaluate(model: &Model, skeleton: &Skeleton, t: JointSamples) -> Result<Resul
         let ids = (0..model.muscles().len()).map(MuscleId);
         r.muscle_length.push(
             ids.clone()
-                .map(|m| muscle_length(model, &data, m))
+                .map(|m| muscle_length(model, &mut data, m))
                 .collect(),
         );
         r.muscle_angle.push(
-            ids.map(|m| muscle_angle(model, &data, m).unwrap_or(f64::NAN))
+            ids.map(|m| muscle_angle(model, &mut data, m).unwrap_or(f64::NAN))
                 .collect(),
         );
         r.frames.push(skeleton.positions(model, &data));

@@ -500,7 +500,7 @@ impl<'m, 'a> ForwardDynamics<'m, 'a> {
                 continue;
             };
             moment_arms(self.model, &mut self.data, d.muscle, &mut self.arms)?;
-            let length = muscle_length(self.model, &self.data, d.muscle);
+            let length = muscle_length(self.model, &mut self.data, d.muscle);
             let velocity = -dot(&self.arms, v);
             let name = &self.model.muscle(d.muscle).name;
             let activation = d.initial_activation.max(MINIMUM_ACTIVATION);
@@ -671,7 +671,7 @@ impl EquationsOfMotion for ForwardDynamics<'_, '_> {
                 }
                 moment_arms(model, &mut self.data, MuscleId(m), &mut self.arms)?;
                 if let Some(k) = drive {
-                    let length = muscle_length(model, &self.data, MuscleId(m));
+                    let length = muscle_length(model, &mut self.data, MuscleId(m));
                     // v_MT = Σ ∂L/∂q_k q̇_k = −Σ r_k q̇_k.
                     let velocity = -dot(&self.arms, v);
                     let force = self.tendon_force(k, t, length, velocity, states, rates)?;

@@ -20,8 +20,9 @@ pub use mobility::{
     grubler, kutzbach, mobility, planar_mobility, spatial_mobility, Mobility, MobilityFormula,
 };
 pub use muscle::{
-    moment_arm_geometric, moment_arms, muscle_angle, muscle_length, muscle_line_of_action,
-    muscle_path, path_point_position, PathPosition,
+    active_path_points, compute_muscle_path, moment_arm_geometric, moment_arms, muscle_angle,
+    muscle_length, muscle_line_of_action, muscle_path, path_point_position, MusclePath,
+    PathPosition, PathVertexPosition, PathWorkspace, VertexSource,
 };
 pub use points::{
     body_angular_velocity, centre_of_mass_acceleration, centre_of_mass_position,

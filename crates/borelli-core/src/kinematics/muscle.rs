@@ -8,14 +8,23 @@
 //! conditional point (`ConditionalPathPoint`) is left out while its coordinate is outside its
 //! range; the length jumps there and has no derivative, so the moment arms are those of the side
 //! the pose is on.
+//!
+//! A muscle with wrap surfaces runs through the tangent points [`wrap_path`] finds: straight
+//! pieces between the vertices, arcs over the surfaces. Its moment arms are the generalized force
+//! of a unit tension along the straight pieces, each tangent point taken as fixed on its
+//! surface's body (OpenSim's `computeMomentArm`): this equals `−∂L/∂q` when the arcs are exact
+//! geodesics, since the tangent points' own motion along the surface then changes the length only
+//! to second order (the envelope theorem), and differs from it as far as the wrapping
+//! approximates a geodesic.
 
 use super::jacobian::point_jacobian;
+use super::wrap::{wrap_path, PathVertex, PlacedWrap, WrappedPath};
 use super::KinematicsError;
 use crate::model::{
     BodyId, CoordinateId, Data, JointKind, LocationFunction, Model, MuscleId, PathPoint,
-    PathPointKind, CONDITIONAL_RANGE_TOLERANCE,
+    PathPointKind, Quadrant, WrapShape, CONDITIONAL_RANGE_TOLERANCE, MAX_PATH_WRAPS,
 };
-use crate::spatial::Vec3;
+use crate::spatial::{Transform, Vec3};
 
 /// A point of a muscle's path at the pose of the last forward-kinematics call.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -69,8 +78,8 @@ pub fn path_point_position(
 }
 
 /// The points of a muscle's path active at the pose of the last forward-kinematics call, origin
-/// first. Allocates nothing.
-pub fn muscle_path<'a>(
+/// first, before any wrapping. Allocates nothing.
+pub fn active_path_points<'a>(
     model: &'a Model,
     data: &'a Data,
     muscle: MuscleId,
@@ -79,44 +88,212 @@ pub fn muscle_path<'a>(
         .filter_map(move |k| path_point_position(model, data, muscle, k))
 }
 
-/// Length of a muscle path in the last computed pose, m: the polyline through its active points.
-pub fn muscle_length(model: &Model, data: &Data, muscle: MuscleId) -> f64 {
-    let mut points = muscle_path(model, data, muscle).map(|p| p.position);
-    let Some(mut previous) = points.next() else {
-        return 0.0;
-    };
-    points
-        .map(|p| {
-            let d = (p - previous).norm();
-            previous = p;
-            d
-        })
-        .sum()
+/// Where a vertex of a muscle's path comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VertexSource {
+    /// The path point with this index in [`crate::model::Muscle::path`].
+    Point(usize),
+    /// A tangent point of the wrap with this index in [`crate::model::Muscle::wraps`].
+    Tangent(usize),
+}
+
+/// A vertex of a muscle's path: an active path point, or a tangent point on a wrap surface.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathVertexPosition {
+    /// What it is.
+    pub source: VertexSource,
+    /// The body it moves with (a wrap surface's body for a tangent point).
+    pub body: BodyId,
+    /// Location in the body frame, m.
+    pub local: Vec3,
+    /// Position in ground, m.
+    pub position: Vec3,
+}
+
+/// A muscle's path at a pose: vertices from origin to insertion and the length, m. The piece
+/// from vertex `i` to `i + 1` is an arc over a wrap surface when both are tangent points of the
+/// same wrap, otherwise straight.
+#[derive(Debug, Clone, Default)]
+pub struct MusclePath {
+    vertices: Vec<PathVertexPosition>,
+    length: f64,
+}
+
+impl MusclePath {
+    /// The vertices, origin first.
+    pub fn vertices(&self) -> &[PathVertexPosition] {
+        &self.vertices
+    }
+    /// Length: straight pieces plus arcs, m.
+    pub fn length(&self) -> f64 {
+        self.length
+    }
+    /// Whether the piece from vertex `piece` to `piece + 1` is an arc over a wrap surface.
+    pub fn is_arc(&self, piece: usize) -> bool {
+        matches!(
+            (self.vertices[piece].source, self.vertices.get(piece + 1).map(|v| v.source)),
+            (VertexSource::Tangent(a), Some(VertexSource::Tangent(b))) if a == b
+        )
+    }
+}
+
+/// The buffers a muscle path is computed in, sized once for a model: [`Data`] holds one; a
+/// caller that has only `&Data` makes its own with [`PathWorkspace::new`].
+#[derive(Debug, Clone, Default)]
+pub struct PathWorkspace {
+    points: Vec<Vec3>,
+    active: Vec<usize>,
+    wrapped: WrappedPath,
+    path: MusclePath,
+}
+
+impl PathWorkspace {
+    /// Buffers for the longest path and the most wraps of `model`'s muscles.
+    pub fn new(model: &Model) -> Self {
+        let points = model
+            .muscles()
+            .iter()
+            .map(|m| m.path.len())
+            .max()
+            .unwrap_or(0);
+        let wraps = model
+            .muscles()
+            .iter()
+            .map(|m| m.wraps.len())
+            .max()
+            .unwrap_or(0);
+        PathWorkspace {
+            points: Vec::with_capacity(points),
+            active: Vec::with_capacity(points),
+            wrapped: WrappedPath::with_capacity(points, wraps),
+            // The active points, then the wrapped path after them while it is rebuilt.
+            path: MusclePath {
+                vertices: Vec::with_capacity(2 * points + 2 * wraps),
+                length: 0.0,
+            },
+        }
+    }
+}
+
+/// A placeholder for the unused slots of the stack array of placed wraps.
+const UNPLACED: WrapShape = WrapShape::Sphere { radius: 0.0 };
+
+/// The path of a muscle at the pose of the last forward-kinematics call, computed in `workspace`:
+/// the active points, wrapped over the muscle's surfaces in order ([`wrap_path`], as OpenSim's
+/// `GeometryPath::applyWrapObjects`). Allocates nothing once `workspace` is sized for the model.
+pub fn compute_muscle_path<'w>(
+    model: &Model,
+    data: &Data,
+    muscle: MuscleId,
+    workspace: &'w mut PathWorkspace,
+) -> &'w MusclePath {
+    let m = model.muscle(muscle);
+    let w = workspace;
+    w.points.clear();
+    w.active.clear();
+    w.path.vertices.clear();
+    for p in active_path_points(model, data, muscle) {
+        w.points.push(p.position);
+        w.active.push(p.index);
+        w.path.vertices.push(PathVertexPosition {
+            source: VertexSource::Point(p.index),
+            body: p.body,
+            local: p.local,
+            position: p.position,
+        });
+    }
+    if m.wraps.is_empty() {
+        w.path.length = w.points.windows(2).map(|s| (s[1] - s[0]).norm()).sum();
+        return &w.path;
+    }
+    let mut placed = [PlacedWrap {
+        shape: &UNPLACED,
+        quadrant: Quadrant::All,
+        pose: Transform::identity(),
+        range: None,
+    }; MAX_PATH_WRAPS];
+    for (slot, wrap) in placed.iter_mut().zip(&m.wraps) {
+        let object = model.wrap_object(wrap.wrap_object);
+        *slot = PlacedWrap {
+            shape: &object.shape,
+            quadrant: object.quadrant,
+            pose: data.body_pose(object.body).compose(&object.pose),
+            range: wrap.range.map(|r| active_range(&w.active, r)),
+        };
+    }
+    wrap_path(&w.points, &placed[..m.wraps.len()], &mut w.wrapped);
+    // The active points' vertices are at the front of `path.vertices`; rebuild in path order.
+    let n = w.points.len();
+    for v in &w.wrapped.vertices {
+        let vertex = match *v {
+            PathVertex::Point(i) => w.path.vertices[i],
+            PathVertex::Tangent { wrap, position } => {
+                let body = model.wrap_object(m.wraps[wrap].wrap_object).body;
+                PathVertexPosition {
+                    source: VertexSource::Tangent(wrap),
+                    body,
+                    local: data.body_pose(body).inverse_transform_point(&position),
+                    position,
+                }
+            }
+        };
+        w.path.vertices.push(vertex);
+    }
+    w.path.vertices.drain(..n);
+    w.path.length = w.wrapped.length;
+    &w.path
+}
+
+/// OpenSim's mapping of a wrap's range over all path points to the active ones: from the first
+/// active point at or after its start to the last at or before its end (one point, so no
+/// segment, when none is active there).
+fn active_range(active: &[usize], [a, b]: [usize; 2]) -> [usize; 2] {
+    let first = active.iter().position(|&k| k >= a).unwrap_or(active.len());
+    let last = active.iter().rposition(|&k| k <= b);
+    match last {
+        Some(last) if last >= first => [first, last],
+        _ => [first.min(active.len().saturating_sub(1)); 2],
+    }
+}
+
+/// The path of a muscle at the pose of the last forward-kinematics call, in `data`'s workspace
+/// (see [`compute_muscle_path`]).
+pub fn muscle_path<'d>(model: &Model, data: &'d mut Data, muscle: MuscleId) -> &'d MusclePath {
+    let mut workspace = std::mem::take(&mut data.path_workspace);
+    compute_muscle_path(model, data, muscle, &mut workspace);
+    data.path_workspace = workspace;
+    &data.path_workspace.path
+}
+
+/// Length of a muscle path in the last computed pose, m: straight pieces through its active
+/// points and tangent points, plus the arcs over its wrap surfaces.
+pub fn muscle_length(model: &Model, data: &mut Data, muscle: MuscleId) -> f64 {
+    muscle_path(model, data, muscle).length()
 }
 
 /// Unit direction of the muscle's pull on its insertion: from the insertion toward the previous
-/// active path point, in ground. `None` when those two points coincide.
-pub fn muscle_line_of_action(model: &Model, data: &Data, muscle: MuscleId) -> Option<Vec3> {
-    let (mut before, mut last) = (None, None);
-    for p in muscle_path(model, data, muscle) {
-        before = last.replace(p.position);
-    }
-    let d = before? - last?;
+/// vertex of its path (an active point or a tangent point), in ground. `None` when those two
+/// points coincide.
+pub fn muscle_line_of_action(model: &Model, data: &mut Data, muscle: MuscleId) -> Option<Vec3> {
+    let v = muscle_path(model, data, muscle).vertices();
+    let n = v.len();
+    let d = v.get(n.checked_sub(2)?)?.position - v[n - 1].position;
     let len = d.norm();
     (len > 1e-12).then(|| d / len)
 }
 
 /// Angle in the ground XY plane of [`muscle_line_of_action`], rad in (−π, π]: the NotesBook's
 /// `φ_B = atan2(−y_b, −x_b)` for a muscle from the shoulder at the origin (§4.2.1).
-pub fn muscle_angle(model: &Model, data: &Data, muscle: MuscleId) -> Option<f64> {
+pub fn muscle_angle(model: &Model, data: &mut Data, muscle: MuscleId) -> Option<f64> {
     muscle_line_of_action(model, data, muscle).map(|u| u.y.atan2(u.x))
 }
 
-/// Moment arms `−∂L/∂v_k` about every degree of freedom (len nv; m for rotational coordinates, the
-/// dimensionless `−∂L/∂x` for translational ones), from the poses of the last forward-kinematics call:
-/// `r = Σ_k (J_kᵀ f_k + m_k)` over the active points, `m_k` the moving-point term of the module
-/// doc. A segment of zero length contributes nothing. Allocates nothing (the Jacobian buffer lives
-/// in `data`).
+/// Moment arms about every degree of freedom (len nv; m for rotational coordinates, the
+/// dimensionless `−∂L/∂x` for translational ones), from the poses of the last forward-kinematics
+/// call: `r = Σ_v (J_vᵀ f_v + m_v)` over the path's vertices, `f_v` the unit pulls along the
+/// straight pieces at vertex v and `m_v` a moving point's own term (module doc). Without wraps this
+/// is `−∂L/∂q` exactly. A piece of zero length contributes nothing. Allocates nothing (the
+/// buffers live in `data`).
 pub fn moment_arms(
     model: &Model,
     data: &mut Data,
@@ -131,67 +308,75 @@ pub fn moment_arms(
         });
     }
     out.fill(0.0);
+    muscle_path(model, data, muscle);
+    let workspace = std::mem::take(&mut data.path_workspace);
     let [mut jacobian, other] = std::mem::take(&mut data.path_jacobians);
-    let result = accumulate_moment_arms(model, data, muscle, &mut jacobian, out);
-    data.path_jacobians = [jacobian, other];
-    result
-}
-
-fn accumulate_moment_arms(
-    model: &Model,
-    data: &Data,
-    muscle: MuscleId,
-    jacobian: &mut nalgebra::DMatrix<f64>,
-    out: &mut [f64],
-) -> Result<(), KinematicsError> {
     let path = &model.muscle(muscle).path;
-    let mut add = |p: &PathPosition, f: Vec3| -> Result<(), KinematicsError> {
-        if f == Vec3::zeros() {
-            return Ok(());
+    let mut result = Ok(());
+    for (v, f) in pulls(&workspace.path) {
+        result = point_jacobian(model, data, v.body, &v.local, &mut jacobian);
+        if result.is_err() {
+            break;
         }
-        point_jacobian(model, data, p.body, &p.local, jacobian)?;
         for (k, o) in out.iter_mut().enumerate() {
             *o += f.x * jacobian[(0, k)] + f.y * jacobian[(1, k)] + f.z * jacobian[(2, k)];
         }
-        moving_term(model, data, &path[p.index], p.body, &f, |c, value| {
-            out[model.coordinate(c).v_index] += value;
-        });
-        Ok(())
-    };
-    let mut points = muscle_path(model, data, muscle);
-    let (mut previous, mut current) = (None, points.next());
-    for next in points {
-        if let Some(c) = current {
-            add(&c, pull(&c.position, previous, Some(next.position)))?;
-            previous = Some(c.position);
+        if let VertexSource::Point(k) = v.source {
+            moving_term(model, data, &path[k], v.body, &f, |c, value| {
+                out[model.coordinate(c).v_index] += value;
+            });
         }
-        current = Some(next);
     }
-    if let Some(c) = current {
-        add(&c, pull(&c.position, previous, None))?;
-    }
-    Ok(())
+    data.path_jacobians = [jacobian, other];
+    data.path_workspace = workspace;
+    result
+}
+
+/// Each vertex of `path` with `f_v`, the sum of the unit vectors from it along its straight
+/// pieces toward its neighbours (arcs and zero-length pieces left out); vertices with no pull are
+/// skipped.
+fn pulls(path: &MusclePath) -> impl Iterator<Item = (&PathVertexPosition, Vec3)> + '_ {
+    let v = path.vertices();
+    (0..v.len()).filter_map(move |i| {
+        let mut f = Vec3::zeros();
+        let mut toward = |j: usize| {
+            let d = v[j].position - v[i].position;
+            let len = d.norm();
+            if len > 1e-12 {
+                f += d / len;
+            }
+        };
+        if i > 0 && !path.is_arc(i - 1) {
+            toward(i - 1);
+        }
+        if i + 1 < v.len() && !path.is_arc(i) {
+            toward(i + 1);
+        }
+        (f != Vec3::zeros()).then_some((&v[i], f))
+    })
 }
 
 /// The geometric moment arm about a revolute or prismatic coordinate: the moment about the joint axis
-/// (or force along it) of a unit tension acting on the bodies the joint moves, `Σ ((p_k − o) × f_k)·a`
-/// with `f_k` the unit pulls at the active path points on those bodies (NotesBook §5.2's
-/// `r_x sin φ − r_y cos φ`), plus `f_k · ∂p_k/∂q` for a moving point driven by this coordinate, so
-/// that it equals [`moment_arms`]' `−∂L/∂q`. `None` for other joint kinds.
+/// (or force along it) of a unit tension acting on the bodies the joint moves, `Σ ((p_v − o) × f_v)·a`
+/// with `f_v` the unit pulls at the path's vertices on those bodies (NotesBook §5.2's
+/// `r_x sin φ − r_y cos φ`), plus `f_v · ∂p_v/∂q` for a moving point driven by this coordinate, so
+/// that it equals [`moment_arms`]. `None` for other joint kinds.
 pub fn moment_arm_geometric(
     model: &Model,
-    data: &Data,
+    data: &mut Data,
     muscle: MuscleId,
     coordinate: CoordinateId,
 ) -> Option<f64> {
     let c = model.coordinate(coordinate);
     let joint = &model.joints()[c.joint.0];
-    let frame = data.body_pose(joint.parent).compose(&joint.parent_offset);
     let (revolute, axis_local) = match joint.kind {
         JointKind::Revolute { axis } => (true, axis),
         JointKind::Prismatic { axis } => (false, axis),
         _ => return None,
     };
+    muscle_path(model, data, muscle);
+    let data = &*data;
+    let frame = data.body_pose(joint.parent).compose(&joint.parent_offset);
     // The axis is fixed in the joint frame; for a revolute joint also the point it passes through.
     let axis = frame.rotation * axis_local;
     let origin = data
@@ -199,46 +384,23 @@ pub fn moment_arm_geometric(
         .transform_point(&joint.child_offset.translation);
     let path = &model.muscle(muscle).path;
     let mut total = 0.0;
-    let mut add = |p: &PathPosition, f: Vec3| {
-        moving_term(model, data, &path[p.index], p.body, &f, |id, value| {
-            if id == coordinate {
-                total += value;
-            }
-        });
-        if model.is_ancestor(joint.child, p.body) {
+    for (v, f) in pulls(&data.path_workspace.path) {
+        if let VertexSource::Point(k) = v.source {
+            moving_term(model, data, &path[k], v.body, &f, |id, value| {
+                if id == coordinate {
+                    total += value;
+                }
+            });
+        }
+        if model.is_ancestor(joint.child, v.body) {
             total += if revolute {
-                (p.position - origin).cross(&f).dot(&axis)
+                (v.position - origin).cross(&f).dot(&axis)
             } else {
                 f.dot(&axis)
             };
         }
-    };
-    let mut points = muscle_path(model, data, muscle);
-    let (mut previous, mut current) = (None, points.next());
-    for next in points {
-        if let Some(c) = current {
-            add(&c, pull(&c.position, previous, Some(next.position)));
-            previous = Some(c.position);
-        }
-        current = Some(next);
-    }
-    if let Some(c) = current {
-        add(&c, pull(&c.position, previous, None));
     }
     Some(total)
-}
-
-/// `f_k`: the sum of the unit vectors from `p` toward its neighbours (zero-length pieces left out).
-fn pull(p: &Vec3, previous: Option<Vec3>, next: Option<Vec3>) -> Vec3 {
-    let mut f = Vec3::zeros();
-    for q in [previous, next].into_iter().flatten() {
-        let d = q - p;
-        let len = d.norm();
-        if len > 1e-12 {
-            f += d / len;
-        }
-    }
-    f
 }
 
 /// For a moving point, calls `sink(c, f · R_body R_frame ∂x/∂c)` for each location function and
@@ -290,7 +452,7 @@ mod tests {
     use crate::kinematics::forward_kinematics;
     use crate::model::{
         BodySpec, CoordinateFunction, CoordinateSpec, JointSpec, ModelBuilder, MovingLocation,
-        MuscleSpec, PathPointSpec, PointKind, PointSpec,
+        MuscleSpec, PathPointSpec, PathWrapSpec, PointKind, PointSpec, WrapMethod, WrapObjectSpec,
     };
     use crate::spatial::{Mat3, Transform};
 
@@ -387,7 +549,7 @@ mod tests {
             };
             assert!((length - expected).abs() < 1e-14, "θ = {theta}");
             assert_eq!(
-                muscle_path(&model, &data, MuscleId(0)).count(),
+                active_path_points(&model, &data, MuscleId(0)).count(),
                 2 + usize::from(via)
             );
             let h = 1e-6;
@@ -398,7 +560,7 @@ mod tests {
             // The geometric moment arm carries the moving point's own term too.
             forward_kinematics(&model, &mut data, &[theta]).unwrap();
             let geometric =
-                moment_arm_geometric(&model, &data, MuscleId(0), CoordinateId(0)).unwrap();
+                moment_arm_geometric(&model, &mut data, MuscleId(0), CoordinateId(0)).unwrap();
             assert!((geometric - arm).abs() < 1e-12, "θ = {theta}");
         }
     }
@@ -409,7 +571,7 @@ mod tests {
         let mut data = Data::new(&model);
         let count = |data: &mut Data, theta: f64| {
             forward_kinematics(&model, data, &[theta]).unwrap();
-            muscle_path(&model, data, MuscleId(0)).count()
+            active_path_points(&model, data, MuscleId(0)).count()
         };
         assert_eq!(count(&mut data, 1.0 + 0.9e-5), 3);
         assert_eq!(count(&mut data, 1.0 + 1.1e-5), 2);
@@ -451,5 +613,69 @@ mod tests {
             err.contains("muscle 'm'") && err.contains("'knee'"),
             "{err}"
         );
+    }
+
+    /// A pulley: a cable from O = (−2, 0, 0) on ground under a cylinder of radius 0.5 on ground
+    /// around the hinge axis, to I = 2 (cos θ, sin θ, 0) on the link. Length
+    /// `2 √(4 − R²) + R (π + θ − 2 acos(R/2))`, and the moment arm is −R at every θ.
+    #[test]
+    fn a_cable_over_a_pulley_on_the_hinge_axis_has_moment_arm_minus_its_radius() {
+        let radius = 0.5;
+        let mut b = ModelBuilder::new("pulley");
+        b.add_body(BodySpec {
+            name: "link".into(),
+            mass: 1.0,
+            centre_of_mass: Vec3::zeros(),
+            inertia: Mat3::identity() * 0.01,
+        });
+        b.add_joint(JointSpec::new(
+            "hinge",
+            JointKind::Revolute { axis: Vec3::z() },
+            "ground",
+            "link",
+        ));
+        for (name, body, location) in [
+            ("O", "ground", Vec3::new(-2.0, 0.0, 0.0)),
+            ("I", "link", Vec3::new(2.0, 0.0, 0.0)),
+        ] {
+            b.add_point(PointSpec {
+                name: name.into(),
+                body: body.into(),
+                location,
+                kind: PointKind::MuscleAttachment,
+            });
+        }
+        b.add_wrap_object(WrapObjectSpec {
+            name: "pulley".into(),
+            body: "ground".into(),
+            pose: Transform::identity(),
+            shape: WrapShape::Cylinder {
+                radius,
+                length: 1.0,
+            },
+            quadrant: Quadrant::Negative(1),
+        });
+        b.add_muscle(
+            MuscleSpec::new("cable", vec!["O".into(), "I".into()]).with_wraps(vec![PathWrapSpec {
+                wrap_object: "pulley".into(),
+                range: None,
+                method: WrapMethod::Hybrid,
+            }]),
+        );
+        let model = b.build().unwrap();
+        let mut data = Data::new(&model);
+        for theta in [0.1, 0.2, 0.3] {
+            let (length, arm) = length_and_arm(&model, &mut data, theta);
+            let expected = 2.0 * (4.0 - radius * radius).sqrt()
+                + radius * (std::f64::consts::PI + theta - 2.0 * (radius / 2.0).acos());
+            assert!(
+                (length - expected).abs() < 1e-9,
+                "θ = {theta}: {length} vs {expected}"
+            );
+            assert!((arm + radius).abs() < 1e-9, "θ = {theta}: {arm}");
+            let path = muscle_path(&model, &mut data, MuscleId(0));
+            assert_eq!(path.vertices().len(), 4);
+            assert!(path.is_arc(1) && !path.is_arc(0) && !path.is_arc(2));
+        }
     }
 }

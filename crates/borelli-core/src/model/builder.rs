@@ -5,8 +5,9 @@ use super::joint::JointKind;
 use super::model::{
     Body, BodyId, Coordinate, CoordinateId, CoordinateKind, Joint, JointId, LocationFunction,
     Model, MovingLocation, Muscle, MuscleCapacity, MuscleId, PathPoint, PathPointKind, Point,
-    PointId, PointKind,
+    PointId, PointKind, WrapObjectId,
 };
+use super::wrap::{PathWrap, Quadrant, WrapMethod, WrapObject, WrapShape, MAX_PATH_WRAPS};
 use crate::spatial::{Mat3, Transform, Vec3};
 
 /// Name of the fixed root body every model has.
@@ -155,6 +156,32 @@ impl PathPointSpec {
     }
 }
 
+/// A wrap surface to fix on the body named by `body`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WrapObjectSpec {
+    /// Unique name among wrap surfaces.
+    pub name: String,
+    /// Body name (`ground` allowed).
+    pub body: String,
+    /// Pose of the surface frame in the body frame.
+    pub pose: Transform,
+    /// Its shape.
+    pub shape: WrapShape,
+    /// The side the path may wrap over.
+    pub quadrant: Quadrant,
+}
+
+/// A muscle's wrap over the surface named by `wrap_object`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathWrapSpec {
+    /// Wrap surface name.
+    pub wrap_object: String,
+    /// Path points it acts between, 0-based and inclusive; `None` for the whole path.
+    pub range: Option<[usize; 2]>,
+    /// The ellipsoid method.
+    pub method: WrapMethod,
+}
+
 /// A muscle path through named points, origin first, insertion last.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MuscleSpec {
@@ -162,6 +189,8 @@ pub struct MuscleSpec {
     pub name: String,
     /// Path points from origin to insertion.
     pub path: Vec<PathPointSpec>,
+    /// Wrap surfaces, applied in order (at most [`MAX_PATH_WRAPS`]).
+    pub wraps: Vec<PathWrapSpec>,
     /// How much force the muscle can make.
     pub capacity: MuscleCapacity,
 }
@@ -178,8 +207,15 @@ impl MuscleSpec {
         MuscleSpec {
             name: name.into(),
             path,
+            wraps: Vec::new(),
             capacity: MuscleCapacity::default(),
         }
+    }
+
+    /// The same muscle wrapping over these surfaces.
+    pub fn with_wraps(mut self, wraps: Vec<PathWrapSpec>) -> Self {
+        self.wraps = wraps;
+        self
     }
 
     /// The same muscle with its capacity data.
@@ -208,6 +244,7 @@ pub struct ModelBuilder {
     joints: Vec<JointSpec>,
     points: Vec<PointSpec>,
     muscles: Vec<MuscleSpec>,
+    wrap_objects: Vec<WrapObjectSpec>,
 }
 
 impl ModelBuilder {
@@ -220,6 +257,7 @@ impl ModelBuilder {
             joints: vec![],
             points: vec![],
             muscles: vec![],
+            wrap_objects: vec![],
         }
     }
     /// Sets gravity in the ground frame, m/s².
@@ -240,6 +278,11 @@ impl ModelBuilder {
     /// Adds a named point.
     pub fn add_point(&mut self, point: PointSpec) -> &mut Self {
         self.points.push(point);
+        self
+    }
+    /// Adds a wrap surface.
+    pub fn add_wrap_object(&mut self, wrap: WrapObjectSpec) -> &mut Self {
+        self.wrap_objects.push(wrap);
         self
     }
     /// Adds a muscle.
@@ -453,6 +496,34 @@ impl ModelBuilder {
                 kind: p.kind,
             });
         }
+        let mut wrap_objects = Vec::new();
+        let mut wrap_index = HashMap::new();
+        for w in &self.wrap_objects {
+            let body = *body_index
+                .get(&w.body)
+                .ok_or_else(|| ModelError::UnknownBody {
+                    item: format!("wrap surface '{}'", w.name),
+                    body: w.body.clone(),
+                    known: known(),
+                })?;
+            validate_wrap_object(w)?;
+            if wrap_index
+                .insert(w.name.clone(), WrapObjectId(wrap_objects.len()))
+                .is_some()
+            {
+                return Err(ModelError::DuplicateName {
+                    kind: "wrap surface",
+                    name: w.name.clone(),
+                });
+            }
+            wrap_objects.push(WrapObject {
+                name: w.name.clone(),
+                body,
+                pose: w.pose,
+                shape: w.shape,
+                quadrant: w.quadrant,
+            });
+        }
         let mut muscles = Vec::new();
         let mut muscle_index = HashMap::new();
         for m in &self.muscles {
@@ -491,9 +562,11 @@ impl ModelBuilder {
                 });
             }
             validate_capacity(&m.name, &m.capacity)?;
+            let wraps = path_wraps(m, &wrap_index)?;
             muscles.push(Muscle {
                 name: m.name.clone(),
                 path,
+                wraps,
                 capacity: m.capacity,
             });
         }
@@ -523,6 +596,7 @@ impl ModelBuilder {
             coordinates,
             points,
             muscles,
+            wrap_objects,
             nq,
             nv,
             body_index,
@@ -530,6 +604,7 @@ impl ModelBuilder {
             coordinate_index,
             point_index,
             muscle_index,
+            wrap_index,
             planar,
             spatial_inertia,
             tree,
@@ -639,6 +714,89 @@ fn path_point_kind(
             }))
         }
     })
+}
+
+/// Checks a wrap surface's pose, sizes and quadrant.
+fn validate_wrap_object(w: &WrapObjectSpec) -> Result<(), ModelError> {
+    let bad = |what: String| {
+        Err(ModelError::BadValue {
+            item: format!("wrap surface '{}'", w.name),
+            what,
+        })
+    };
+    let r = &w.pose.rotation;
+    if !finite3(&w.pose.translation)
+        || r.iter().any(|x| !x.is_finite())
+        || (r.transpose() * r - Mat3::identity()).abs().max() > 1e-6
+        || r.determinant() < 0.0
+    {
+        return bad("its pose is not a finite proper rigid transform".into());
+    }
+    let sizes: &[(&str, f64)] = match &w.shape {
+        WrapShape::Sphere { radius } => &[("radius", *radius)],
+        WrapShape::Cylinder { radius, length } => &[("radius", *radius), ("length", *length)],
+        WrapShape::Ellipsoid { semi_axes } => &[
+            ("semi-axis x", semi_axes.x),
+            ("semi-axis y", semi_axes.y),
+            ("semi-axis z", semi_axes.z),
+        ],
+        WrapShape::Torus {
+            inner_radius,
+            outer_radius,
+        } => &[
+            ("inner radius", *inner_radius),
+            ("outer radius", *outer_radius),
+        ],
+    };
+    if let Some((name, v)) = sizes.iter().find(|(_, v)| !(v.is_finite() && *v > 0.0)) {
+        return bad(format!("{name} {v} m must be finite and positive"));
+    }
+    if let Quadrant::Positive(axis) | Quadrant::Negative(axis) = w.quadrant {
+        if axis > 2 {
+            return bad(format!("quadrant axis {axis} is not 0 (x), 1 (y) or 2 (z)"));
+        }
+    }
+    Ok(())
+}
+
+/// Resolves a muscle's wrap surfaces by name and checks their ranges against its path.
+fn path_wraps(
+    m: &MuscleSpec,
+    index: &HashMap<String, WrapObjectId>,
+) -> Result<Vec<PathWrap>, ModelError> {
+    let bad = |what: String| ModelError::BadValue {
+        item: format!("muscle '{}'", m.name),
+        what,
+    };
+    if m.wraps.len() > MAX_PATH_WRAPS {
+        return Err(bad(format!(
+            "{} wrap surfaces, more than the {MAX_PATH_WRAPS} a path may have",
+            m.wraps.len()
+        )));
+    }
+    m.wraps
+        .iter()
+        .map(|w| {
+            let wrap_object = *index
+                .get(&w.wrap_object)
+                .ok_or_else(|| bad(format!("wrap surface '{}' does not exist", w.wrap_object)))?;
+            if let Some([a, b]) = w.range {
+                if a > b || b >= m.path.len() {
+                    return Err(bad(format!(
+                        "wrap over '{}' acts between path points {a} and {b} (0-based), outside \
+                         its {} points or reversed",
+                        w.wrap_object,
+                        m.path.len()
+                    )));
+                }
+            }
+            Ok(PathWrap {
+                wrap_object,
+                range: w.range,
+                method: w.method,
+            })
+        })
+        .collect()
 }
 
 fn validate_capacity(muscle: &str, c: &MuscleCapacity) -> Result<(), ModelError> {

@@ -53,6 +53,8 @@ pub struct Data {
     /// The configuration of the last pass that placed the bodies in ground (len nq): conditional
     /// and moving path points read their coordinates from it.
     pub(crate) q: Vec<f64>,
+    /// Buffers for muscle paths: active points, wrapping, the path's vertices.
+    pub(crate) path_workspace: crate::kinematics::PathWorkspace,
 }
 
 impl Data {
@@ -97,6 +99,7 @@ impl Data {
                 nalgebra::DMatrix::zeros(3, model.nv()),
             ],
             q: model.default_configuration(),
+            path_workspace: crate::kinematics::PathWorkspace::new(model),
         }
     }
 

@@ -12,7 +12,8 @@ mod moving_tree;
 mod wrap;
 
 pub use builder::{
-    BodySpec, CoordinateSpec, JointSpec, ModelBuilder, MuscleSpec, PathPointSpec, PointSpec,
+    BodySpec, CoordinateSpec, JointSpec, ModelBuilder, MuscleSpec, PathPointSpec, PathWrapSpec,
+    PointSpec, WrapObjectSpec,
 };
 pub use data::Data;
 pub use error::ModelError;
@@ -21,9 +22,9 @@ pub use joint::{quaternion_rotation, CustomJoint, JointKind, TransformAxis};
 pub use model::{
     Body, BodyId, Coordinate, CoordinateId, CoordinateKind, Joint, JointId, LocationFunction,
     Model, MovingLocation, Muscle, MuscleCapacity, MuscleId, PathPoint, PathPointKind, Point,
-    PointId, PointKind, RangeViolation, CONDITIONAL_RANGE_TOLERANCE,
+    PointId, PointKind, RangeViolation, WrapObjectId, CONDITIONAL_RANGE_TOLERANCE,
 };
 
-pub use wrap::{Quadrant, WrapObject, WrapShape};
+pub use wrap::{PathWrap, Quadrant, WrapMethod, WrapObject, WrapShape, MAX_PATH_WRAPS};
 
 pub(crate) use joint::evaluate_joint;

@@ -33,6 +33,10 @@ typed_id!(
     /// Index of a muscle in [`Model::muscles`].
     MuscleId
 );
+typed_id!(
+    /// Index of a wrap surface in [`Model::wrap_objects`].
+    WrapObjectId
+);
 
 /// A rigid segment: mass, centre of mass and inertia, in its own body frame.
 #[derive(Debug, Clone, PartialEq)]
@@ -208,6 +212,8 @@ pub struct Muscle {
     /// Path points from origin to insertion, the conditional ones included: the path at a pose
     /// runs through the active ones ([`crate::kinematics::muscle_path`]).
     pub path: Vec<PathPoint>,
+    /// The surfaces the path wraps over, applied in order (OpenSim's `PathWrapSet`).
+    pub wraps: Vec<super::PathWrap>,
     /// How much force the muscle can make.
     pub capacity: MuscleCapacity,
 }
@@ -247,6 +253,7 @@ pub struct Model {
     pub(crate) coordinates: Vec<Coordinate>,
     pub(crate) points: Vec<Point>,
     pub(crate) muscles: Vec<Muscle>,
+    pub(crate) wrap_objects: Vec<super::WrapObject>,
     pub(crate) nq: usize,
     pub(crate) nv: usize,
     pub(crate) body_index: HashMap<String, BodyId>,
@@ -254,6 +261,7 @@ pub struct Model {
     pub(crate) coordinate_index: HashMap<String, CoordinateId>,
     pub(crate) point_index: HashMap<String, PointId>,
     pub(crate) muscle_index: HashMap<String, MuscleId>,
+    pub(crate) wrap_index: HashMap<String, WrapObjectId>,
     pub(crate) planar: bool,
     /// Each body's spatial inertia about its frame origin, body axes.
     pub(crate) spatial_inertia: Vec<crate::spatial::SpatialInertia>,
@@ -297,6 +305,18 @@ impl Model {
     /// Muscles.
     pub fn muscles(&self) -> &[Muscle] {
         &self.muscles
+    }
+    /// Wrap surfaces fixed on bodies.
+    pub fn wrap_objects(&self) -> &[super::WrapObject] {
+        &self.wrap_objects
+    }
+    /// Wrap surface by id.
+    pub fn wrap_object(&self, id: WrapObjectId) -> &super::WrapObject {
+        &self.wrap_objects[id.0]
+    }
+    /// Wrap surface id by name.
+    pub fn wrap_object_id(&self, name: &str) -> Option<WrapObjectId> {
+        self.wrap_index.get(name).copied()
     }
     /// Body by id.
     pub fn body(&self, id: BodyId) -> &Body {

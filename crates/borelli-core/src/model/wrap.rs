@@ -2,7 +2,7 @@
 //! bone (Delp et al. 2007, *IEEE Trans. Biomed. Eng.* 54(11), OpenSim's `WrapObject`). A surface is
 //! fixed on a body; a muscle opts in through a [`PathWrap`] naming it.
 
-use super::BodyId;
+use super::{BodyId, WrapObjectId};
 use crate::spatial::{Transform, Vec3};
 
 /// The shape of a wrap surface in its own frame (origin at its centre).
@@ -49,3 +49,35 @@ pub struct WrapObject {
     /// The side the path may wrap over.
     pub quadrant: Quadrant,
 }
+
+/// How a path wraps over an ellipsoid (OpenSim's `PathWrap` `method`). Borelli computes every
+/// ellipsoid wrap with OpenSim's `hybrid` method; the others are kept as the file names them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum WrapMethod {
+    /// OpenSim's default: the wrapping plane through both ends, then a constrained search.
+    #[default]
+    Hybrid,
+    /// OpenSim's `midpoint` method.
+    Midpoint,
+    /// OpenSim's `axial` method.
+    Axial,
+}
+
+/// A muscle's wrap over a surface: which surface, over which of its path points, and how
+/// (OpenSim's `PathWrap`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathWrap {
+    /// The surface.
+    pub wrap_object: WrapObjectId,
+    /// The path points the wrap acts between, 0-based and inclusive into
+    /// [`super::Muscle::path`] (conditional points included; at a pose the wrap acts from the
+    /// first active point at or after the start to the last active point at or before the end,
+    /// as OpenSim's `GeometryPath::applyWrapObjects`); `None` for the whole path.
+    pub range: Option<[usize; 2]>,
+    /// The ellipsoid method the file asks for.
+    pub method: WrapMethod,
+}
+
+/// At most this many wraps per muscle (the path's wraps are placed on the stack for each
+/// evaluation, so that evaluating allocates nothing).
+pub const MAX_PATH_WRAPS: usize = 8;

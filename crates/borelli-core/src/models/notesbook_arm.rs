@@ -323,7 +323,7 @@ mod tests {
                 ("biceps", biceps_parameters(s)),
                 ("triceps", triceps_parameters(s)),
             ] {
-                let length = muscle_length(&model, &data, model.muscle_id(name).unwrap());
+                let length = muscle_length(&model, &mut data, model.muscle_id(name).unwrap());
                 assert_relative_eq!(
                     length,
                     p.optimal_fibre_length + p.tendon_slack_length,

@@ -88,7 +88,7 @@ pub fn sample_muscle_moment(
             let value = lo + (hi - lo) * i as f64 / (samples - 1) as f64;
             q[q_index] = value;
             forward_kinematics(model, &mut data, &q)?;
-            let length = muscle_length(model, &data, muscle);
+            let length = muscle_length(model, &mut data, muscle);
             moment_arms(model, &mut data, muscle, &mut arms)?;
             let moment_arm = arms[c.v_index];
             let force = unit.equilibrium(length, 0.0, activation)?.tendon_force();

@@ -211,7 +211,7 @@ pub fn elbow_dynamics() -> Example {
         let angle = {
             let mut d = Data::new(&model);
             crate::kinematics::forward_kinematics(&model, &mut d, &sample.q).ok();
-            crate::kinematics::muscle_angle(&model, &d, BICEPS).unwrap_or(f64::NAN)
+            crate::kinematics::muscle_angle(&model, &mut d, BICEPS).unwrap_or(f64::NAN)
         };
         let mut rows = vec![
             Quantity::new(

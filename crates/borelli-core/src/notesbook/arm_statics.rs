@@ -56,7 +56,7 @@ fn snapshot(
             joints: None,
         },
     )?;
-    let angles = [BICEPS, TRICEPS].map(|m| muscle_angle(model, &data, m).unwrap_or(f64::NAN));
+    let angles = [BICEPS, TRICEPS].map(|m| muscle_angle(model, &mut data, m).unwrap_or(f64::NAN));
     Ok((
         solve_muscle_forces(model, &eq, method, ContractionType::Isometric)?,
         angles,

@@ -251,9 +251,10 @@ fn biceps_torque() -> Result<Example, String> {
     let mut r = vec![0.0; model.nv()];
     moment_arms(&model, &mut data, biceps, &mut r).map_err(fail)?;
     let torque = muscle_force * r[0];
-    let line = muscle_line_of_action(&model, &data, biceps).ok_or("the biceps has no length")?;
+    let line =
+        muscle_line_of_action(&model, &mut data, biceps).ok_or("the biceps has no length")?;
     let angle_with_forearm = 180.0
-        - muscle_angle(&model, &data, biceps)
+        - muscle_angle(&model, &mut data, biceps)
             .ok_or("the biceps has no length")?
             .to_degrees();
     let torque_vector = insertion.cross(&(line * muscle_force));

@@ -133,16 +133,17 @@ pub fn equilibrium(
         });
     }
     let mut muscle_unit = vec![vec![Wrench::default(); nm]; nj];
+    // Each straight piece of a path pulls the bodies at its ends toward each other; an arc is
+    // internal to its wrap surface's body.
+    let mut workspace = crate::kinematics::PathWorkspace::new(model);
     for muscle in (0..nm).map(MuscleId) {
         let m = muscle.0;
-        let mut previous: Option<crate::kinematics::PathPosition> = None;
-        for b in crate::kinematics::muscle_path(model, data, muscle) {
-            let Some(a) = previous.replace(b) else {
-                continue;
-            };
+        let route = crate::kinematics::compute_muscle_path(model, data, muscle, &mut workspace);
+        for (i, w) in route.vertices().windows(2).enumerate() {
+            let (a, b) = (&w[0], &w[1]);
             let (pa, pb) = (a.position, b.position);
             let d = pb - pa;
-            if a.body == b.body || d.norm() < 1e-12 {
+            if route.is_arc(i) || a.body == b.body || d.norm() < 1e-12 {
                 continue;
             }
             let u = d.normalize();

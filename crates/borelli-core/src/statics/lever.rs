@@ -221,7 +221,9 @@ pub fn classify_lever(
     // Generalized force per unit force at p: f · (v₀ + ω × p), the moment about the axis for a hinge.
     let per_unit = |f: &Vec3, p: &Vec3| f.dot(&(twist.linear + omega.cross(p)));
 
-    let path: Vec<_> = crate::kinematics::muscle_path(model, data, muscle).collect();
+    let mut workspace = crate::kinematics::PathWorkspace::new(model);
+    let route = crate::kinematics::compute_muscle_path(model, data, muscle, &mut workspace);
+    let path = route.vertices();
     let position = |k: usize| path[k].position;
     let mut effort_point = None;
     let mut effort_moment = 0.0;
@@ -235,6 +237,9 @@ pub fn classify_lever(
             .into_iter()
             .flatten()
         {
+            if route.is_arc(k.min(nb)) {
+                continue;
+            }
             let d = position(nb) - p;
             if d.norm() > 1e-12 {
                 pull += d.normalize();

@@ -119,6 +119,13 @@ fn write_all(model: &Model, out: &mut String) -> std::fmt::Result {
                 string(&model.point(p.point).name)
             )?;
         }
+        for w in &muscle.wraps {
+            writeln!(
+                out,
+                "# wraps over {} in the source model; a model file has no wrap surfaces",
+                string(&model.wrap_object(w.wrap_object).name)
+            )?;
+        }
         let c = &muscle.capacity;
         if let Some(a) = c.pcsa {
             writeln!(out, "pcsa_cm2 = {}", number(a * 1e4))?;

@@ -16,6 +16,7 @@ mod setup;
 mod storage;
 mod text;
 mod trc;
+mod wrap;
 mod xml;
 
 pub use error::{IkTrialError, OpenSimFileError, TableError};

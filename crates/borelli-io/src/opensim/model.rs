@@ -17,6 +17,7 @@ use super::error::OpenSimFileError;
 use super::function::{list, read_function};
 use super::muscle::{read_force_set, OsimMuscle};
 use super::text::read_text;
+use super::wrap::read_wrap_objects;
 use super::xml::{child, Xml};
 use crate::model_file::Location;
 
@@ -121,10 +122,11 @@ pub fn read_osim_file(path: impl AsRef<Path>) -> Result<OsimModel, OpenSimFileEr
 ///   `<clamped>` and the motion type in [`OsimModel::coordinates`].
 /// - **Markers**: points of kind marker at `<location>` in their `socket_parent_frame`.
 /// - **Muscles**: see [`super::muscle`].
+/// - **Wrap surfaces**: see [`super::wrap`].
 ///
 /// Geometry (`attached_geometry`, `FrameGeometry`, `Appearance`) is ignored without a warning; so
 /// are `<credits>`, `<publications>`, units, and constraints whose `<isEnforced>` is false.
-/// Wrap objects, constraints, contact geometry, controllers, probes, components, forces other
+/// Constraints, contact geometry, controllers, probes, components, forces other
 /// than muscles, `BallJoint`/`FreeJoint` rotations (OpenSim integrates them as quaternions),
 /// prescribed coordinates and unclamped coordinates are each reported in
 /// [`OsimModel::warnings`].
@@ -138,6 +140,7 @@ pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileE
         coordinates: HashMap::new(),
         places: HashMap::new(),
         ground: GROUND.to_string(),
+        unread_wraps: HashSet::new(),
     };
     let name = model_node.attribute("name").unwrap_or("model");
     let mut builder = ModelBuilder::new(name);
@@ -148,7 +151,9 @@ pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileE
     );
     if let Some(ground) = child(model_node, "Ground") {
         reader.ground = ground.attribute("name").unwrap_or(GROUND).to_string();
-        reader.wrap_objects(ground, "ground");
+        for wrap in read_wrap_objects(&mut reader, ground, GROUND)? {
+            builder.add_wrap_object(wrap);
+        }
     }
     reader.frames.insert(
         format!("/{}", reader.ground),
@@ -161,6 +166,9 @@ pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileE
             Frame::Body(spec.name.clone()),
         );
         reader.place(&spec.name, body);
+        for wrap in read_wrap_objects(&mut reader, body, &spec.name)? {
+            builder.add_wrap_object(wrap);
+        }
         builder.add_body(spec);
     }
     let joints: Vec<Node> = objects(model_node, "JointSet").collect();
@@ -279,6 +287,9 @@ pub(super) struct Reader<'x, 'a> {
     places: HashMap<String, usize>,
     /// OpenSim's name of the ground frame.
     ground: String,
+    /// Wrap surfaces not in the model (inactive, or of a class not read): paths naming them run
+    /// without them.
+    pub unread_wraps: HashSet<String>,
 }
 
 impl<'x, 'a> Reader<'x, 'a> {
@@ -340,27 +351,12 @@ impl<'x, 'a> Reader<'x, 'a> {
         let mass = self.xml.number(node, "mass")?.unwrap_or(0.0);
         let centre_of_mass = self.vec3(node, "mass_center")?.unwrap_or_else(Vec3::zeros);
         let [xx, yy, zz, xy, xz, yz] = self.fixed::<6>(node, "inertia")?.unwrap_or([0.0; 6]);
-        self.wrap_objects(node, &name);
         Ok(BodySpec {
             name,
             mass,
             centre_of_mass,
             inertia: Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
         })
-    }
-
-    /// One warning per wrap object of body (or ground) `node`.
-    fn wrap_objects(&mut self, node: Node, body: &str) {
-        for wrap in objects(node, "WrapObjectSet") {
-            self.warn(
-                wrap,
-                format!(
-                    "wrap surface on '{body}' is not represented: Borelli's muscle paths are \
-                     straight lines between their points, so paths that wrap over it are shorter \
-                     and have other moment arms where OpenSim wraps them"
-                ),
-            );
-        }
     }
 
     /// Adds the offset frames a joint declares to the frame table.
@@ -801,7 +797,7 @@ pub(super) fn resolve_path(owner: &str, path: &str) -> String {
 
 /// The rotation of body-fixed X-Y-Z Euler angles `θ`: `R = Rx(θ₁)·Ry(θ₂)·Rz(θ₃)` (OpenSim's
 /// `orientation` and `xyz_body_rotation`).
-fn body_fixed_xyz(theta: &Vec3) -> Mat3 {
+pub(super) fn body_fixed_xyz(theta: &Vec3) -> Mat3 {
     rotation_about(&Vec3::x(), theta.x)
         * rotation_about(&Vec3::y(), theta.y)
         * rotation_about(&Vec3::z(), theta.z)

@@ -6,7 +6,7 @@ use std::collections::HashSet;
 use borelli_core::model::CoordinateFunction;
 use borelli_core::model::{
     LocationFunction, ModelBuilder, MovingLocation, MuscleCapacity, MuscleSpec, PathPointKind,
-    PathPointSpec, PointKind, PointSpec,
+    PathPointSpec, PathWrapSpec, PointKind, PointSpec, WrapMethod,
 };
 use borelli_core::muscle::{
     ActivationDynamics, CurveSet, DeGroote2016Curves, MuscleTendonParameters, TendonModel,
@@ -68,8 +68,12 @@ pub struct OsimMuscle {
 /// `PathPoint` is fixed; a `ConditionalPathPoint` takes part while its `socket_coordinate` lies in
 /// its `range`; a `MovingPathPoint` moves with the coordinates of its `x_location`, `y_location`
 /// and `z_location` functions (its point's location is where it lies at their default values).
-/// Each `PathWrap` is a warning naming its wrap object. A muscle left with fewer than two points
-/// that are always active is not added, with a warning.
+/// Each `PathWrap` wraps the path over its `wrap_object` between the path points of its 1-based
+/// `range` (`-1` for the first or last point), with its `method`; a method other than `hybrid`
+/// on an ellipsoid is a warning (Borelli wraps ellipsoids by the hybrid method). A wrap over a
+/// surface left out of the model (inactive, as OpenSim leaves it out too, or of a class not
+/// read) is dropped. A muscle left with fewer than two points that are always active is not
+/// added, with a warning.
 pub(super) fn read_force_set(
     reader: &mut Reader,
     model: Node,
@@ -90,6 +94,7 @@ pub(super) fn read_force_set(
         reader.place(&name, force);
         let muscle = muscle(reader, force, name.clone())?;
         let points = path_points(reader, force, &name, point_names)?;
+        let wraps = path_wraps(reader, force, &name, points.len())?;
         let always = points
             .iter()
             .filter(|(_, k)| !matches!(k, PathPointKind::Conditional { .. }))
@@ -113,11 +118,13 @@ pub(super) fn read_force_set(
             builder.add_point(point);
         }
         builder.add_muscle(
-            MuscleSpec::through(name, path).with_capacity(MuscleCapacity {
-                pcsa: None,
-                max_isometric_force: Some(muscle.parameters.max_isometric_force),
-                pennation_angle: muscle.parameters.pennation_at_optimum,
-            }),
+            MuscleSpec::through(name, path)
+                .with_wraps(wraps)
+                .with_capacity(MuscleCapacity {
+                    pcsa: None,
+                    max_isometric_force: Some(muscle.parameters.max_isometric_force),
+                    pennation_angle: muscle.parameters.pennation_at_optimum,
+                }),
         );
         muscles.push(muscle);
     }
@@ -300,19 +307,75 @@ fn path_points(
             kind,
         ));
     }
-    for wrap in objects(path, "PathWrapSet") {
-        let object = xml
-            .text_of(wrap, "wrap_object")
-            .map_or_else(|| "?".to_string(), |(_, o)| o);
-        reader.warn(
-            wrap,
-            format!(
-                "muscle '{muscle}' wraps over '{object}', which Borelli does not represent: its \
-                 path runs straight between its points"
-            ),
-        );
-    }
     Ok(points)
+}
+
+/// The `PathWrapSet` of a muscle whose path has `points` points, as wraps of the model.
+fn path_wraps(
+    reader: &mut Reader,
+    node: Node,
+    muscle: &str,
+    points: usize,
+) -> Result<Vec<PathWrapSpec>, OpenSimFileError> {
+    let xml = reader.xml;
+    let Some(path) = child(node, "GeometryPath") else {
+        return Ok(Vec::new());
+    };
+    let mut wraps = Vec::new();
+    for wrap in objects(path, "PathWrapSet") {
+        let (_, object) =
+            xml.text_of(wrap, "wrap_object")
+                .ok_or_else(|| OpenSimFileError::Missing {
+                    at: xml.at(wrap),
+                    what: format!("<wrap_object> of a PathWrap of muscle '{muscle}'"),
+                })?;
+        let object = object.trim().to_string();
+        if reader.unread_wraps.contains(&object) {
+            continue;
+        }
+        let method = match xml
+            .text_of(wrap, "method")
+            .map(|(n, t)| (n, t.trim().to_string()))
+        {
+            None => WrapMethod::Hybrid,
+            Some((_, m)) if m == "hybrid" => WrapMethod::Hybrid,
+            Some((_, m)) if m == "midpoint" => WrapMethod::Midpoint,
+            Some((_, m)) if m == "axial" => WrapMethod::Axial,
+            Some((element, m)) => {
+                return Err(OpenSimFileError::Invalid {
+                    at: xml.at(element),
+                    expected: "a wrap method: hybrid, midpoint or axial".into(),
+                    found: format!("'{m}'"),
+                })
+            }
+        };
+        if method != WrapMethod::Hybrid {
+            reader.warn(
+                wrap,
+                format!(
+                    "muscle '{muscle}' asks for the {method:?} method over '{object}': Borelli \
+                     wraps ellipsoids by the hybrid method (other shapes have one method)"
+                ),
+            );
+        }
+        // OpenSim's 1-based range; below 1 means the first (or last) point.
+        let range = match xml.pair(wrap, "range")? {
+            None => None,
+            Some((a, b)) if a < 1.0 && b < 1.0 => None,
+            Some((a, b)) => {
+                let last = points.saturating_sub(1);
+                let start = if a < 1.0 { 0 } else { a as usize - 1 };
+                let end = if b < 1.0 { last } else { b as usize - 1 };
+                Some([start, end])
+            }
+        };
+        wraps.push(PathWrapSpec {
+            wrap_object: object,
+            range,
+            method,
+        });
+    }
+    Ok(wraps)
 }
 
 /// The coordinate a path point's `<tag>` socket names, by component path (relative to `owner`)

@@ -164,7 +164,7 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
     for i in 0..n {
         forward_kinematics(&model, &mut data, &samples.q[i])?;
         for h in &mut histories {
-            h.length.push(muscle_length(&model, &data, h.id));
+            h.length.push(muscle_length(&model, &mut data, h.id));
             moment_arms(&model, &mut data, h.id, &mut arms)?;
             // dL/dt = Σ (∂L/∂q) q̇ = −Σ r q̇.
             let velocity: f64 = -arms
