@@ -38,7 +38,8 @@ pub struct Skeleton {
 
 impl Skeleton {
     /// The stick figure of `model`: each body drawn from its joint centre to its children's joint
-    /// centres, its landmarks and its muscle attachments; muscles along their paths.
+    /// centres, its landmarks and its muscle attachments; muscles through their active path points
+    /// (drawn straight past the surfaces they wrap over).
     pub fn of(model: &Model, trace: Option<borelli_core::model::PointId>) -> Skeleton {
         let mut s = Skeleton::default();
         let add = |s: &mut Skeleton, a: Anchor| -> usize {

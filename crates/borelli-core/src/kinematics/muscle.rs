@@ -678,4 +678,50 @@ mod tests {
             assert!(path.is_arc(1) && !path.is_arc(0) && !path.is_arc(2));
         }
     }
+
+    #[test]
+    fn a_wrap_over_an_unknown_surface_or_past_the_path_is_a_build_error_naming_it() {
+        let build = |wrap: &str, range: Option<[usize; 2]>, radius: f64| {
+            let mut b = ModelBuilder::new("bad");
+            for (name, x) in [("a", 0.0), ("b", 1.0)] {
+                b.add_point(PointSpec {
+                    name: name.into(),
+                    body: "ground".into(),
+                    location: Vec3::new(x, 0.0, 0.0),
+                    kind: PointKind::MuscleAttachment,
+                });
+            }
+            b.add_wrap_object(WrapObjectSpec {
+                name: "ball".into(),
+                body: "ground".into(),
+                pose: Transform::identity(),
+                shape: WrapShape::Sphere { radius },
+                quadrant: Quadrant::All,
+            });
+            b.add_muscle(
+                MuscleSpec::new("m", vec!["a".into(), "b".into()]).with_wraps(vec![PathWrapSpec {
+                    wrap_object: wrap.into(),
+                    range,
+                    method: WrapMethod::Hybrid,
+                }]),
+            );
+            b.build().map(|_| ()).map_err(|e| e.to_string())
+        };
+        assert_eq!(build("ball", Some([0, 1]), 0.1), Ok(()));
+        let unknown = build("cup", None, 0.1).unwrap_err();
+        assert!(
+            unknown.contains("muscle 'm'") && unknown.contains("'cup'"),
+            "{unknown}"
+        );
+        let past = build("ball", Some([0, 2]), 0.1).unwrap_err();
+        assert!(
+            past.contains("muscle 'm'") && past.contains("0 and 2"),
+            "{past}"
+        );
+        let flat = build("ball", None, f64::NAN).unwrap_err();
+        assert!(
+            flat.contains("wrap surface 'ball'") && flat.contains("radius"),
+            "{flat}"
+        );
+    }
 }
