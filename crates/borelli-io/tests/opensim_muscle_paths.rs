@@ -9,6 +9,7 @@ use borelli_core::kinematics::{
     active_path_points, forward_kinematics, moment_arms, muscle_length,
 };
 use borelli_core::model::{Data, Model, MuscleId, PathPointKind, CONDITIONAL_RANGE_TOLERANCE};
+use borelli_io::model_file::{read_model_str, write_model};
 use borelli_io::opensim::read_osim_file;
 use serde_json::Value;
 
@@ -240,6 +241,61 @@ fn arm26_flexors_shorten_and_triceps_lengthen_with_elbow_flexion() {
                 w[0],
                 w[1]
             );
+        }
+    }
+}
+
+/// gait2354 and arm26 written as Borelli model files and read back keep their conditional and
+/// moving points and their wraps: every muscle's length and moment arms at the reference poses
+/// (gait2354) and over elbow flexion (arm26) are those of the `.osim` model.
+#[test]
+fn conditional_moving_and_wrapped_paths_survive_a_model_file() {
+    let reference = reference();
+    let gait_poses: Vec<Value> = reference["poses"].as_array().unwrap().clone();
+    let elbow: Vec<Value> = (0..=26)
+        .map(|k| serde_json::json!({ "r_elbow_flex": (5.0 * f64::from(k)).to_radians() }))
+        .collect();
+    for (file, poses) in [
+        ("gait2354/subject01_simbody.osim", gait_poses),
+        ("arm26/arm26.osim", elbow),
+    ] {
+        let Some(path) = shared::shared_file(&format!("fixtures/opensim/{file}")) else {
+            return;
+        };
+        let model = read_osim_file(path).unwrap().model;
+        let text = write_model(&model);
+        let again = read_model_str(&text, "written.toml").unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(again.wrap_objects().len(), model.wrap_objects().len());
+        let (mut data, mut data_again) = (Data::new(&model), Data::new(&again));
+        let (mut arms, mut arms_again) = (vec![0.0; model.nv()], vec![0.0; again.nv()]);
+        for pose in &poses {
+            let q = configuration(&model, pose);
+            forward_kinematics(&model, &mut data, &q).unwrap();
+            forward_kinematics(&again, &mut data_again, &configuration(&again, pose)).unwrap();
+            for (m, muscle) in model.muscles().iter().enumerate() {
+                let m2 = self::muscle(&again, &muscle.name);
+                let (l, l2) = (
+                    muscle_length(&model, &mut data, MuscleId(m)),
+                    muscle_length(&again, &mut data_again, m2),
+                );
+                assert!(
+                    (l - l2).abs() < 1e-12,
+                    "{file} {}: {l} vs {l2}",
+                    muscle.name
+                );
+                moment_arms(&model, &mut data, MuscleId(m), &mut arms).unwrap();
+                moment_arms(&again, &mut data_again, m2, &mut arms_again).unwrap();
+                for c in model.coordinates() {
+                    let c2 = again.coordinate(again.coordinate_id(&c.name).unwrap());
+                    let (r, r2) = (arms[c.v_index], arms_again[c2.v_index]);
+                    assert!(
+                        (r - r2).abs() < 1e-10,
+                        "{file} {} about {}",
+                        muscle.name,
+                        c.name
+                    );
+                }
+            }
         }
     }
 }

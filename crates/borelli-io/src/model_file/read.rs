@@ -5,8 +5,10 @@ use std::ops::Range;
 use std::path::Path;
 
 use borelli_core::model::{
-    BodySpec, CoordinateFunction, CoordinateSpec, CustomJoint, JointKind, JointSpec, Model,
-    ModelBuilder, ModelError, MuscleCapacity, MuscleSpec, PointKind, PointSpec, TransformAxis,
+    BodySpec, CoordinateFunction, CoordinateKind, CoordinateSpec, CustomJoint, JointKind,
+    JointSpec, LocationFunction, Model, ModelBuilder, ModelError, MovingLocation, MuscleCapacity,
+    MuscleSpec, PathPointKind, PathPointSpec, PathWrapSpec, PointKind, PointSpec, Quadrant,
+    TransformAxis, WrapMethod, WrapObjectSpec, WrapShape,
 };
 use borelli_core::spatial::{rotation_about, Mat3, Transform, Vec3};
 use serde::Deserialize;
@@ -14,8 +16,8 @@ use toml::Spanned;
 
 use super::error::{Location, ModelFileError};
 use super::schema::{
-    BodyEntry, CoordinateEntry, InertiaEntry, JointEntry, JointType, ModelFile, PointKindEntry,
-    TransformAxisEntry,
+    BodyEntry, CoordinateEntry, InertiaEntry, JointEntry, JointType, LocationEntry, ModelFile,
+    MuscleEntry, PointKindEntry, ShapeEntry, TransformAxisEntry,
 };
 
 /// The most bodies a model file may define. Whole-body musculoskeletal models have tens of bodies;
@@ -73,12 +75,45 @@ pub fn read_model_str(text: &str, origin: &str) -> Result<Model, ModelFileError>
     let file: ModelFile = toml::from_str(text).map_err(|e| toml_error(&e, text, origin))?;
     let reader = Reader { text, origin };
     let (builder, places) = reader.builder(&file)?;
-    builder.build().map_err(|reason| ModelFileError::Model {
+    let model = builder.build().map_err(|reason| ModelFileError::Model {
         at: places
             .find(&reason)
             .map_or_else(|| Location::file(origin), |span| reader.at(span)),
         reason: Box::new(reason),
-    })
+    })?;
+    // A conditional range is in degrees for a rotational coordinate, in metres otherwise.
+    for muscle in &file.muscles {
+        for c in &muscle.get_ref().conditional {
+            let Some(id) = model.coordinate_id(&c.coordinate) else {
+                continue;
+            };
+            let rotational = model.coordinate(id).kind == CoordinateKind::Rotational;
+            if rotational != c.range_deg.is_some() {
+                return Err(reader.invalid(
+                    &muscle.span(),
+                    format!("muscle '{}'", muscle.get_ref().name),
+                    format!(
+                        "the conditional point '{}' gives its range of '{}' as `{}`; a {} \
+                         coordinate's range is `{}`",
+                        c.point,
+                        c.coordinate,
+                        if c.range_deg.is_some() {
+                            "range_deg"
+                        } else {
+                            "range"
+                        },
+                        if rotational {
+                            "rotational"
+                        } else {
+                            "translational"
+                        },
+                        if rotational { "range_deg" } else { "range" },
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(model)
 }
 
 struct Reader<'a> {
@@ -193,18 +228,146 @@ impl Reader<'_> {
                 },
             });
         }
+        for surface in &file.wrap_surfaces {
+            let w = surface.get_ref();
+            places.add("wrap surface", &w.name, surface.span());
+            let item = || format!("wrap surface '{}'", w.name);
+            let quadrant = match w.quadrant.as_deref() {
+                None => Quadrant::All,
+                Some(q) => parse_quadrant(q).ok_or_else(|| {
+                    self.invalid(
+                        &surface.span(),
+                        item(),
+                        format!("quadrant '{q}' is not all, x, -x, y, -y, z or -z"),
+                    )
+                })?,
+            };
+            builder.add_wrap_object(WrapObjectSpec {
+                name: w.name.clone(),
+                body: w.body.clone(),
+                pose: placement(w.location, w.orientation_deg),
+                shape: match w.shape {
+                    ShapeEntry::Sphere { radius } => WrapShape::Sphere { radius },
+                    ShapeEntry::Cylinder { radius, length } => {
+                        WrapShape::Cylinder { radius, length }
+                    }
+                    ShapeEntry::Ellipsoid { semi_axes } => WrapShape::Ellipsoid {
+                        semi_axes: Vec3::from(semi_axes),
+                    },
+                    ShapeEntry::Torus {
+                        inner_radius,
+                        outer_radius,
+                    } => WrapShape::Torus {
+                        inner_radius,
+                        outer_radius,
+                    },
+                },
+                quadrant,
+            });
+        }
         for muscle in &file.muscles {
             let m = muscle.get_ref();
             places.add("muscle", &m.name, muscle.span());
-            builder.add_muscle(
-                MuscleSpec::new(m.name.clone(), m.path.clone()).with_capacity(MuscleCapacity {
-                    pcsa: m.pcsa_cm2.map(|a| a * 1e-4),
-                    max_isometric_force: m.max_isometric_force,
-                    pennation_angle: m.pennation_deg.unwrap_or(0.0).to_radians(),
-                }),
-            );
+            let spec = self.muscle_spec(m, &muscle.span(), file)?;
+            builder.add_muscle(spec.with_capacity(MuscleCapacity {
+                pcsa: m.pcsa_cm2.map(|a| a * 1e-4),
+                max_isometric_force: m.max_isometric_force,
+                pennation_angle: m.pennation_deg.unwrap_or(0.0).to_radians(),
+            }));
         }
         Ok((builder, places))
+    }
+
+    /// A muscle's path points, each fixed unless a `conditional` or `moving` entry names it,
+    /// and its wraps.
+    fn muscle_spec(
+        &self,
+        m: &MuscleEntry,
+        span: &Range<usize>,
+        file: &ModelFile,
+    ) -> Result<MuscleSpec, ModelFileError> {
+        let item = || format!("muscle '{}'", m.name);
+        let mut path: Vec<PathPointSpec> =
+            m.path.iter().cloned().map(PathPointSpec::fixed).collect();
+        let fail = |what: String| self.invalid(span, item(), what);
+        for c in &m.conditional {
+            let range = match (c.range_deg, c.range) {
+                (Some(deg), None) => deg.map(f64::to_radians),
+                (None, Some(m)) => m,
+                _ => {
+                    return Err(self.invalid(
+                        span,
+                        item(),
+                        format!(
+                            "the conditional point '{}' needs one of `range_deg` (rotational) or \
+                             `range` (m)",
+                            c.point
+                        ),
+                    ))
+                }
+            };
+            fixed_point(&mut path, &c.point).map_err(fail)?.kind = PathPointKind::Conditional {
+                coordinate: c.coordinate.clone(),
+                range,
+            };
+        }
+        for moving in &m.moving {
+            let location = file
+                .points
+                .iter()
+                .find(|p| p.get_ref().name == moving.point)
+                .map_or([0.0; 3], |p| p.get_ref().location);
+            let axis = |entry: &Option<LocationEntry>, i: usize| match entry {
+                Some(e) => LocationFunction {
+                    coordinate: e.coordinate.clone(),
+                    function: e.function.clone(),
+                },
+                None => LocationFunction {
+                    coordinate: None,
+                    function: CoordinateFunction::Constant { value: location[i] },
+                },
+            };
+            fixed_point(&mut path, &moving.point).map_err(fail)?.kind =
+                PathPointKind::Moving(Box::new(MovingLocation {
+                    frame: Transform::identity(),
+                    location: [axis(&moving.x, 0), axis(&moving.y, 1), axis(&moving.z, 2)],
+                }));
+        }
+        let wraps = m
+            .wraps
+            .iter()
+            .map(|w| {
+                let method = match w.method.as_deref() {
+                    None | Some("hybrid") => WrapMethod::Hybrid,
+                    Some("midpoint") => WrapMethod::Midpoint,
+                    Some("axial") => WrapMethod::Axial,
+                    Some(other) => {
+                        return Err(self.invalid(
+                            span,
+                            item(),
+                            format!("wrap method '{other}' is not hybrid, midpoint or axial"),
+                        ))
+                    }
+                };
+                let range = match w.points {
+                    None => None,
+                    Some([a, b]) if a >= 1 && b >= 1 => Some([a - 1, b - 1]),
+                    Some([a, b]) => {
+                        return Err(self.invalid(
+                            span,
+                            item(),
+                            format!("wrap points [{a}, {b}] are 1-based positions in its path"),
+                        ))
+                    }
+                };
+                Ok(PathWrapSpec {
+                    wrap_object: w.surface.clone(),
+                    range,
+                    method,
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(MuscleSpec::through(m.name.clone(), path).with_wraps(wraps))
     }
 
     fn joint_spec(
@@ -448,6 +611,40 @@ fn body_spec(b: &BodyEntry) -> BodySpec {
     }
 }
 
+/// The path point named `point`, still fixed (a point is made conditional or moving once).
+fn fixed_point<'p>(
+    path: &'p mut [PathPointSpec],
+    point: &str,
+) -> Result<&'p mut PathPointSpec, String> {
+    match path.iter_mut().find(|p| p.point == point) {
+        Some(p) if p.kind == PathPointKind::Fixed => Ok(p),
+        Some(_) => Err(format!(
+            "path point '{point}' is made conditional or moving twice"
+        )),
+        None => Err(format!("'{point}' is not a point of its path")),
+    }
+}
+
+/// A wrap surface's quadrant as the file writes it.
+fn parse_quadrant(text: &str) -> Option<Quadrant> {
+    let (negative, axis) = match text.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, text.strip_prefix('+').unwrap_or(text)),
+    };
+    let axis = match axis {
+        "all" if !negative => return Some(Quadrant::All),
+        "x" => 0,
+        "y" => 1,
+        "z" => 2,
+        _ => return None,
+    };
+    Some(if negative {
+        Quadrant::Negative(axis)
+    } else {
+        Quadrant::Positive(axis)
+    })
+}
+
 /// A joint-frame placement from a location (m) and body-fixed X-Y-Z angles (degrees).
 fn placement(location: [f64; 3], orientation_deg: [f64; 3]) -> Transform {
     let [a, b, c] = orientation_deg.map(f64::to_radians);
@@ -604,4 +801,67 @@ fn enclosing_item(text: &str, offset: usize) -> Option<(String, bool)> {
             .map(|(i, e)| (e.get_ref().describe(kind, i), false))
     });
     found
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const HINGE: &str = r#"
+name = "hinge"
+[[bodies]]
+name = "link"
+mass = 1.0
+inertia = [0.1, 0.1, 0.1]
+[[joints]]
+name = "elbow"
+type = "revolute"
+parent = "ground"
+child = "link"
+axis = [0.0, 0.0, 1.0]
+[[points]]
+name = "a"
+body = "ground"
+location = [0.0, 1.0, 0.0]
+kind = "muscle_attachment"
+[[points]]
+name = "v"
+body = "ground"
+location = [0.5, 0.5, 0.0]
+kind = "muscle_attachment"
+[[points]]
+name = "b"
+body = "link"
+location = [1.0, 0.0, 0.0]
+kind = "muscle_attachment"
+[[muscles]]
+name = "m"
+path = ["a", "v", "b"]
+[[muscles.conditional]]
+point = "v"
+coordinate = "elbow"
+"#;
+
+    #[test]
+    fn a_conditional_range_reads_in_degrees_for_a_rotational_coordinate() {
+        let model = read_model_str(&format!("{HINGE}range_deg = [0.0, 90.0]\n"), "h.toml").unwrap();
+        let PathPointKind::Conditional { range, .. } = model.muscles()[0].path[1].kind else {
+            panic!("not conditional");
+        };
+        assert_eq!(range, [0.0, std::f64::consts::FRAC_PI_2]);
+    }
+
+    /// A range in metres for an angle would switch the point at the wrong angle without a word.
+    #[test]
+    fn a_conditional_range_in_metres_for_an_angle_is_an_error_naming_the_muscle() {
+        let err = read_model_str(&format!("{HINGE}range = [0.0, 1.5]\n"), "h.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("muscle 'm'") && err.contains("range_deg"),
+            "{err}"
+        );
+        let none = read_model_str(HINGE, "h.toml").unwrap_err().to_string();
+        assert!(none.contains("needs one of"), "{none}");
+    }
 }

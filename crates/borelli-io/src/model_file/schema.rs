@@ -30,9 +30,12 @@ pub struct ModelFile {
     /// Named points fixed on bodies: landmarks, markers, muscle attachments.
     #[serde(default)]
     pub points: Vec<Spanned<PointEntry>>,
-    /// Muscles as line paths through named points.
+    /// Muscles as paths through named points, wrapping over surfaces.
     #[serde(default)]
     pub muscles: Vec<Spanned<MuscleEntry>>,
+    /// Wrap surfaces fixed on bodies, which muscle paths may wrap over.
+    #[serde(default)]
+    pub wrap_surfaces: Vec<Spanned<WrapSurfaceEntry>>,
 }
 
 /// One `[[bodies]]` entry.
@@ -256,4 +259,116 @@ pub struct MuscleEntry {
     /// Pennation angle at optimal fibre length, degrees.
     #[serde(default)]
     pub pennation_deg: Option<f64>,
+    /// Path points that take part only while a coordinate lies in a range.
+    #[serde(default)]
+    pub conditional: Vec<ConditionalEntry>,
+    /// Path points whose location moves with coordinates.
+    #[serde(default)]
+    pub moving: Vec<MovingEntry>,
+    /// Wrap surfaces the path wraps over, in order.
+    #[serde(default)]
+    pub wraps: Vec<WrapEntry>,
+}
+
+/// One `[[muscles.conditional]]` entry: `point` takes part while `coordinate` lies in the range,
+/// given in degrees for a rotational coordinate (`range_deg`) or metres (`range`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConditionalEntry {
+    /// A point of the muscle's path.
+    pub point: String,
+    /// The coordinate that switches it.
+    pub coordinate: String,
+    /// `[min, max]`, degrees, for a rotational coordinate.
+    #[serde(default)]
+    pub range_deg: Option<[f64; 2]>,
+    /// `[min, max]`, m, for a translational coordinate.
+    #[serde(default)]
+    pub range: Option<[f64; 2]>,
+}
+
+/// One `[[muscles.moving]]` entry: `point`'s x, y and z in its body frame as functions of
+/// coordinates (SI to SI, as custom-joint functions); a component left out keeps the point's
+/// `location`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MovingEntry {
+    /// A point of the muscle's path.
+    pub point: String,
+    /// x, m.
+    #[serde(default)]
+    pub x: Option<LocationEntry>,
+    /// y, m.
+    #[serde(default)]
+    pub y: Option<LocationEntry>,
+    /// z, m.
+    #[serde(default)]
+    pub z: Option<LocationEntry>,
+}
+
+/// One component of a moving point's location: a function of one coordinate (or a constant).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LocationEntry {
+    /// The coordinate the function reads; none for a constant.
+    #[serde(default)]
+    pub coordinate: Option<String>,
+    /// The function, m.
+    pub function: CoordinateFunction,
+}
+
+/// One wrap of a muscle's path: over `surface`, between the path's `points` (1-based positions
+/// in `path`, first and last; the whole path when absent), by `method` (`hybrid`, `midpoint` or
+/// `axial`; default `hybrid`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WrapEntry {
+    /// A `[[wrap_surfaces]]` name.
+    pub surface: String,
+    /// `[first, last]`, 1-based positions in the muscle's `path`.
+    #[serde(default)]
+    pub points: Option<[usize; 2]>,
+    /// The ellipsoid method.
+    #[serde(default)]
+    pub method: Option<String>,
+}
+
+/// One `[[wrap_surfaces]]` entry.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WrapSurfaceEntry {
+    /// Unique name among wrap surfaces.
+    pub name: String,
+    /// The body it is fixed to (`ground` allowed).
+    pub body: String,
+    /// `{ type = "sphere", radius }`, `{ type = "cylinder", radius, length }` (axis along its Z),
+    /// `{ type = "ellipsoid", semi_axes = [a, b, c] }` or `{ type = "torus", inner_radius,
+    /// outer_radius }`, m.
+    pub shape: ShapeEntry,
+    /// Centre in the body frame, m.
+    #[serde(default)]
+    pub location: [f64; 3],
+    /// Body-fixed X-Y-Z angles of its frame in the body frame, degrees.
+    #[serde(default)]
+    pub orientation_deg: [f64; 3],
+    /// `all` (default), `x`, `-x`, `y`, `-y`, `z` or `-z`: the side the path may wrap over.
+    #[serde(default)]
+    pub quadrant: Option<String>,
+}
+
+/// A wrap surface's shape, m.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ShapeEntry {
+    /// A sphere.
+    Sphere { radius: f64 },
+    /// A cylinder along its Z axis.
+    Cylinder { radius: f64, length: f64 },
+    /// An ellipsoid with these semi-axes.
+    Ellipsoid { semi_axes: [f64; 3] },
+    /// A torus around its Z axis.
+    Torus {
+        inner_radius: f64,
+        outer_radius: f64,
+    },
 }

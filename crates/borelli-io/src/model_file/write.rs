@@ -3,14 +3,15 @@
 use std::fmt::Write;
 
 use borelli_core::model::{
-    Coordinate, CoordinateFunction, CoordinateKind, JointKind, Model, PathPointKind, PointKind,
-    TransformAxis,
+    Coordinate, CoordinateFunction, CoordinateKind, JointKind, Model, Muscle, PathPointKind,
+    PointKind, Quadrant, TransformAxis, WrapMethod, WrapShape,
 };
 use borelli_core::spatial::{Mat3, Transform, Vec3};
 
 /// Writes `model` as a Borelli model file (TOML): bodies in tree order (ground left out, as every
-/// model has it), joints with their coordinates, points and muscles. Rotational ranges, defaults and
-/// frame orientations are written in degrees, everything else in SI, so the text reads back with
+/// model has it), joints with their coordinates, points, muscles (their conditional and moving
+/// path points and their wraps) and wrap surfaces. Rotational ranges, defaults and frame
+/// orientations are written in degrees, everything else in SI, so the text reads back with
 /// [`super::read_model_str`] into the same model (up to rounding of the degree values to 13
 /// significant digits).
 ///
@@ -107,24 +108,26 @@ fn write_all(model: &Model, out: &mut String) -> std::fmt::Result {
             .iter()
             .map(|p| string(&model.point(p.point).name));
         writeln!(out, "path = {}", list(path))?;
-        for p in &muscle.path {
-            let what = match p.kind {
-                PathPointKind::Fixed => continue,
-                PathPointKind::Conditional { .. } => "conditional",
-                PathPointKind::Moving { .. } => "moving",
-            };
-            writeln!(
-                out,
-                "# path point {} is {what} in the source model; a model file keeps it fixed",
-                string(&model.point(p.point).name)
-            )?;
-        }
-        for w in &muscle.wraps {
-            writeln!(
-                out,
-                "# wraps over {} in the source model; a model file has no wrap surfaces",
-                string(&model.wrap_object(w.wrap_object).name)
-            )?;
+        if !muscle.wraps.is_empty() {
+            let wraps = muscle.wraps.iter().map(|w| {
+                let mut fields = vec![format!(
+                    "surface = {}",
+                    string(&model.wrap_object(w.wrap_object).name)
+                )];
+                if let Some([a, b]) = w.range {
+                    fields.push(format!("points = [{}, {}]", a + 1, b + 1));
+                }
+                let method = match w.method {
+                    WrapMethod::Hybrid => None,
+                    WrapMethod::Midpoint => Some("midpoint"),
+                    WrapMethod::Axial => Some("axial"),
+                };
+                if let Some(m) = method {
+                    fields.push(format!("method = {}", string(m)));
+                }
+                format!("{{ {} }}", fields.join(", "))
+            });
+            writeln!(out, "wraps = {}", list(wraps))?;
         }
         let c = &muscle.capacity;
         if let Some(a) = c.pcsa {
@@ -139,6 +142,92 @@ fn write_all(model: &Model, out: &mut String) -> std::fmt::Result {
                 "pennation_deg = {}",
                 number(c.pennation_angle.to_degrees())
             )?;
+        }
+        write_path_points(model, muscle, out)?;
+    }
+    for w in model.wrap_objects() {
+        writeln!(out, "\n[[wrap_surfaces]]")?;
+        writeln!(out, "name = {}", string(&w.name))?;
+        writeln!(out, "body = {}", string(&model.body(w.body).name))?;
+        let shape = match w.shape {
+            WrapShape::Sphere { radius } => {
+                format!("{{ type = \"sphere\", radius = {} }}", number(radius))
+            }
+            WrapShape::Cylinder { radius, length } => format!(
+                "{{ type = \"cylinder\", radius = {}, length = {} }}",
+                number(radius),
+                number(length)
+            ),
+            WrapShape::Ellipsoid { semi_axes } => format!(
+                "{{ type = \"ellipsoid\", semi_axes = {} }}",
+                vec3(&semi_axes)
+            ),
+            WrapShape::Torus {
+                inner_radius,
+                outer_radius,
+            } => format!(
+                "{{ type = \"torus\", inner_radius = {}, outer_radius = {} }}",
+                number(inner_radius),
+                number(outer_radius)
+            ),
+        };
+        writeln!(out, "shape = {shape}   # m")?;
+        writeln!(out, "location = {}   # m", vec3(&w.pose.translation))?;
+        writeln!(
+            out,
+            "orientation_deg = {}",
+            list(xyz_angles_deg(&w.pose.rotation).map(number))
+        )?;
+        let axis = |a: usize| ["x", "y", "z"][a.min(2)];
+        let quadrant = match w.quadrant {
+            Quadrant::All => "all".to_string(),
+            Quadrant::Positive(a) => axis(a).to_string(),
+            Quadrant::Negative(a) => format!("-{}", axis(a)),
+        };
+        writeln!(out, "quadrant = {}", string(&quadrant))?;
+    }
+    Ok(())
+}
+
+/// A muscle's conditional and moving path points as `[[muscles.conditional]]` and
+/// `[[muscles.moving]]` tables; a moving point given in a frame other than its body's is kept
+/// fixed, with a comment.
+fn write_path_points(model: &Model, muscle: &Muscle, out: &mut String) -> std::fmt::Result {
+    for p in &muscle.path {
+        let name = string(&model.point(p.point).name);
+        match &p.kind {
+            PathPointKind::Fixed => {}
+            PathPointKind::Conditional { coordinate, range } => {
+                let c = model.coordinate(*coordinate);
+                writeln!(out, "[[muscles.conditional]]")?;
+                writeln!(out, "point = {name}")?;
+                writeln!(out, "coordinate = {}", string(&c.name))?;
+                if c.kind == CoordinateKind::Rotational {
+                    let deg = range.map(|x| number(x.to_degrees()));
+                    writeln!(out, "range_deg = {}", list(deg))?;
+                } else {
+                    writeln!(out, "range = {}   # m", list(range.map(number)))?;
+                }
+            }
+            PathPointKind::Moving(moving) if moving.frame == Transform::identity() => {
+                writeln!(out, "[[muscles.moving]]")?;
+                writeln!(out, "point = {name}")?;
+                for (axis, l) in ["x", "y", "z"].iter().zip(&moving.location) {
+                    let coordinate = l.coordinate.map_or(String::new(), |c| {
+                        format!("coordinate = {}, ", string(&model.coordinate(c).name))
+                    });
+                    writeln!(
+                        out,
+                        "{axis} = {{ {coordinate}function = {} }}",
+                        function(&l.function)
+                    )?;
+                }
+            }
+            PathPointKind::Moving(_) => writeln!(
+                out,
+                "# path point {name} moves in a frame other than its body's in the source \
+                 model; a model file keeps it fixed"
+            )?,
         }
     }
     Ok(())
