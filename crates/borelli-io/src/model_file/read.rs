@@ -141,10 +141,11 @@ impl Places {
             .map(|(_, _, s)| s.clone())
     }
 
-    /// The span of an item written as `kind 'name'` in an error message.
+    /// The span of an item written as `kind 'name'` (possibly followed by more, as in
+    /// `muscle 'm', path point 'p'`) in an error message.
     fn described(&self, item: &str) -> Option<Range<usize>> {
-        let (kind, rest) = item.split_once(' ')?;
-        let name = rest.strip_prefix('\'')?.strip_suffix('\'')?;
+        let (kind, rest) = item.split_once(" '")?;
+        let name = rest.split('\'').next()?;
         self.nth(kind, name, 0)
     }
 
@@ -863,5 +864,15 @@ coordinate = "elbow"
         );
         let none = read_model_str(HINGE, "h.toml").unwrap_err().to_string();
         assert!(none.contains("needs one of"), "{none}");
+        // A builder error about the point is placed at the muscle's table (line 28).
+        let unknown = read_model_str(
+            &format!("{HINGE}range_deg = [0.0, 90.0]\n")
+                .replace("coordinate = \"elbow\"", "coordinate = \"knee\""),
+            "h.toml",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(unknown.starts_with("h.toml:28:1:"), "{unknown}");
+        assert!(unknown.contains("'knee' does not exist"), "{unknown}");
     }
 }
