@@ -4,6 +4,7 @@
 //! and an exit code (1 for bad input or a failed check, 2 for a usage error caught by the parser).
 
 mod animation;
+mod c3d_arg;
 mod commands;
 mod coordinates;
 mod model_arg;
@@ -34,7 +35,8 @@ use crate::output::GlobalArgs;
   borelli dynamics-check whole-body
   borelli anatomy muscles --joint knee --action flexion
   borelli anatomy range-of-motion elbow
-  borelli anthropometry --sex male --height 1.78 --mass 75 --segment forearm")]
+  borelli anthropometry --sex male --height 1.78 --mass 75 --segment forearm
+  borelli convert walk.c3d --c3d-axes x:-90")]
 struct Cli {
     #[command(flatten)]
     global: GlobalArgs,
@@ -53,6 +55,7 @@ enum Command {
     Simulate(commands::simulate::SimulateArgs),
     Statics(commands::statics::StaticsArgs),
     Cg(commands::cg::CgArgs),
+    Convert(commands::convert::ConvertArgs),
     Muscle(commands::muscle::MuscleCommand),
     DynamicsCheck(commands::dynamics_check::DynamicsCheckArgs),
     Anatomy(commands::anatomy::AnatomyCommand),
@@ -71,6 +74,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => commands::simulate::run(args, &cli.global),
         Command::Statics(args) => commands::statics::run(args, &cli.global),
         Command::Cg(args) => commands::cg::run(args, &cli.global),
+        Command::Convert(args) => commands::convert::run(args, &cli.global),
         Command::Muscle(args) => commands::muscle::run(args, &cli.global),
         Command::DynamicsCheck(args) => commands::dynamics_check::run(args, &cli.global),
         Command::Anatomy(args) => commands::anatomy::run(args, &cli.global),

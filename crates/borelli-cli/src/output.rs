@@ -6,11 +6,12 @@
 //! several, each is preceded by a `# title` line and separated by a blank line).
 
 use std::fs;
-use std::io::{self, Write};
+use std::io::{self, IsTerminal, Write};
 use std::path::Path;
 
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::Value;
 
 /// Options every command takes.
@@ -310,6 +311,22 @@ pub fn wrench_cells(planar: bool, w: &borelli_core::statics::Wrench) -> Vec<Stri
             num(m.z, 3),
         ]
     }
+}
+
+/// A bar on stderr while the frames of a trial are worked through (`label` names the work: `IK`,
+/// `ID`), only when stderr is a terminal and notes are wanted; its length is set by the caller.
+pub fn progress_bar(global: &GlobalArgs, label: &str) -> ProgressBar {
+    if global.quiet || !io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(0);
+    bar.set_style(
+        ProgressStyle::with_template(&format!(
+            "{label} {{bar:40}} {{pos}}/{{len}} frames, {{eta}} left"
+        ))
+        .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar
 }
 
 #[cfg(test)]

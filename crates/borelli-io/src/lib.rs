@@ -1,6 +1,7 @@
 //! Borelli file formats: readers and writers between files and the core's types. This crate
 //! defines only its errors; it produces and consumes `borelli_core` types.
 
+pub mod c3d;
 pub mod model_file;
 pub mod opensim;
 pub mod urdf;

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use approx::assert_relative_eq;
 use borelli_core::spatial::Vec3;
+use borelli_io::c3d::C3dSettings;
 use borelli_io::opensim::{
     read_external_loads_file, read_id_setup_file, read_ik_setup_file, read_storage_file,
     read_storage_str, read_trc_file, read_trc_str, write_storage, write_trc, CoordinateTarget,
@@ -201,7 +202,7 @@ fn grf_external_loads_yield_each_foot_at_the_motion_times() {
     assert_eq!(loads.model_kinematics_file, None);
     assert_eq!(loads.lowpass_cutoff_frequency_for_load_kinematics, None);
 
-    let data = loads.read_data().unwrap();
+    let data = loads.read_data(&C3dSettings::default()).unwrap();
     let at = data.forces_at(0.4175).unwrap();
     assert_eq!(at.len(), 2);
     assert_eq!((at[0].name, at[0].body), ("right", "calcn_r"));

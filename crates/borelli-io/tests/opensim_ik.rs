@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use borelli_core::kinematics::inverse::IkSettings;
+use borelli_io::c3d::C3dSettings;
 use borelli_io::opensim::{
     marker_tasks_for_all, read_ik_setup_file, read_osim_file, read_storage_file, read_trc_file,
     solve_ik_setup, solve_ik_trial, write_storage, IkMarkerTask, IkTrialTasks, MarkerTable,
@@ -25,7 +26,13 @@ fn gait2354_walk_ik_reproduces_opensims_reference_motion() {
         return;
     };
     let setup = read_ik_setup_file(&setup_path).unwrap();
-    let run = solve_ik_setup(&setup, &IkSettings::default(), |_, _| {}).unwrap();
+    let run = solve_ik_setup(
+        &setup,
+        &IkSettings::default(),
+        &C3dSettings::default(),
+        |_, _| {},
+    )
+    .unwrap();
     let reference = read_storage_file(&reference_path).unwrap();
     let motion = run.trial.motion(&run.model).unwrap();
     assert_eq!(motion.row_count(), reference.row_count());

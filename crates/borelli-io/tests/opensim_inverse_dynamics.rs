@@ -3,6 +3,7 @@
 
 mod shared;
 
+use borelli_io::c3d::C3dSettings;
 use borelli_io::opensim::{
     read_external_loads_file, read_storage_file, read_storage_str, write_storage, IdSetupTrial,
 };
@@ -49,7 +50,7 @@ fn gait2354_walk_inverse_dynamics_matches_opensim_within_a_hundredth_of_a_percen
     ) else {
         return;
     };
-    let run = IdSetupTrial::read(&setup, Some(&motion)).unwrap();
+    let run = IdSetupTrial::read(&setup, Some(&motion), &C3dSettings::default()).unwrap();
     let ours = run.trial.solve().unwrap();
     let reference = read_storage_file(&reference).unwrap();
     assert_eq!(ours.row_count(), reference.row_count());
@@ -83,7 +84,7 @@ fn written_generalized_forces_read_back_with_opensim_column_names() {
     ) else {
         return;
     };
-    let run = IdSetupTrial::read(&setup, Some(&motion)).unwrap();
+    let run = IdSetupTrial::read(&setup, Some(&motion), &C3dSettings::default()).unwrap();
     let ours = run.trial.solve().unwrap();
     let again = read_storage_str(&write_storage(&ours, 8), "inverse_dynamics.sto").unwrap();
     assert_eq!(again.name(), "Inverse Dynamics Generalized Forces");
@@ -98,7 +99,10 @@ fn splined_ground_reactions_pass_through_every_sample_and_stay_near_linear_betwe
     let Some(grf) = shared::shared_file("fixtures/opensim/gait2354/subject01_walk1_grf.xml") else {
         return;
     };
-    let linear = read_external_loads_file(&grf).unwrap().read_data().unwrap();
+    let linear = read_external_loads_file(&grf)
+        .unwrap()
+        .read_data(&C3dSettings::default())
+        .unwrap();
     let splined = linear.clone().with_cubic_splines().unwrap();
     let times = linear.table().times().to_vec();
     for &t in times.iter().step_by(37) {

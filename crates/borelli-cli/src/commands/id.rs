@@ -19,6 +19,7 @@ use borelli_core::statics::{
 use clap::{Args, ValueEnum};
 use serde_json::{json, Map, Value};
 
+use crate::c3d_arg::C3dArgs;
 use crate::coordinates::{self, from_user, to_user, unit};
 use crate::model_arg::{names, ModelArgs};
 use crate::output::{csv_bytes, json_num, num, write_atomic, GlobalArgs, Report, Table};
@@ -101,7 +102,8 @@ pub struct IdArgs {
     /// setup's coordinates_file.
     #[arg(long, value_name = "FILE.mot", conflicts_with_all = STATE_FLAGS)]
     pub coordinates: Option<PathBuf>,
-    /// With --coordinates and an .osim MODEL: the ExternalLoads XML (ground reaction forces).
+    /// With --coordinates and an .osim MODEL: the ExternalLoads XML (ground reaction forces; its
+    /// datafile a .mot or a .c3d, see --c3d-axes).
     #[arg(
         long,
         value_name = "FILE.xml",
@@ -118,6 +120,8 @@ pub struct IdArgs {
         conflicts_with = "setup"
     )]
     pub lowpass: Option<f64>,
+    #[command(flatten)]
+    pub c3d: C3dArgs,
 }
 
 /// The flags of one state or a synthetic motion, which a measured trial does not take.

@@ -3,7 +3,6 @@
 //! and splined, residual generalized forces by Newton–Euler at every frame, written as OpenSim's
 //! `.sto`.
 
-use std::io::IsTerminal;
 use std::path::Path;
 use std::time::Instant;
 
@@ -13,17 +12,16 @@ use borelli_io::opensim::{
     read_external_loads_file, read_osim_file, read_storage_file, write_storage, IdSetupTrial,
     IdTrial, IdTrialSettings,
 };
-use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Map, Value};
 
 use super::id::IdArgs;
-use crate::output::{json_num, num, write_atomic, GlobalArgs, Report, Table};
+use crate::output::{json_num, num, progress_bar, write_atomic, GlobalArgs, Report, Table};
 
 /// Runs the trial the flags describe and prints the summary.
 pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
     let (trial, output, source) = match &args.setup {
         Some(setup) => {
-            let run = IdSetupTrial::read(setup, args.coordinates.as_deref())
+            let run = IdSetupTrial::read(setup, args.coordinates.as_deref(), &args.c3d.settings())
                 .with_context(|| format!("--setup {}", setup.display()))?;
             let excluded = |keyword: &str| {
                 run.setup
@@ -59,7 +57,7 @@ pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
                 .as_ref()
                 .map(|file| {
                     read_external_loads_file(file)?
-                        .read_data()?
+                        .read_data(&args.c3d.settings())?
                         .with_cubic_splines()
                 })
                 .transpose()?;
@@ -87,16 +85,8 @@ pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
         ));
     }
     let frames = trial.times().len();
-    let progress = if std::io::stderr().is_terminal() && !global.quiet {
-        let bar = ProgressBar::new(frames as u64);
-        bar.set_style(
-            ProgressStyle::with_template("{bar:40} {pos}/{len} frames {elapsed}")
-                .expect("the template is valid"),
-        );
-        bar
-    } else {
-        ProgressBar::hidden()
-    };
+    let progress = progress_bar(global, "ID");
+    progress.set_length(frames as u64);
     let mut data = Data::new(&trial.osim().model);
     let mut columns = vec![Vec::with_capacity(frames); trial.labels().len()];
     let start = Instant::now();

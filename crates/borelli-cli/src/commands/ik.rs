@@ -2,7 +2,6 @@
 //! numerical (Levenberg–Marquardt) solution for any model (NotesBook §4.2.2); and marker trials
 //! (`.trc`) solved frame by frame as OpenSim's IK tool solves them, from its setup file or flags.
 
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -15,16 +14,16 @@ use borelli_core::kinematics::KinematicsError;
 use borelli_core::model::{BodyId, Data, Model, PointId, RangeViolation};
 use borelli_core::spatial::Vec3;
 use borelli_io::opensim::{
-    marker_tasks_for_all, read_ik_setup_file, read_osim_file, read_trc_file, solve_ik_setup,
+    marker_tasks_for_all, read_ik_setup_file, read_marker_file, read_osim_file, solve_ik_setup,
     solve_ik_trial, write_storage, IkTrial, IkTrialTasks, OsimModel,
 };
 use clap::{Args, ValueEnum};
-use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Map, Value};
 
+use crate::c3d_arg::C3dArgs;
 use crate::coordinates::{self, to_user, unit};
 use crate::model_arg::{names, ModelArgs};
-use crate::output::{json_num, num, write_atomic, GlobalArgs, Report, Table};
+use crate::output::{json_num, num, progress_bar, write_atomic, GlobalArgs, Report, Table};
 
 /// Inverse pose kinematics: the coordinates that put a point at a target (and a segment at an
 /// angle), with every solution branch, its admissibility against the joint ranges, its residual and
@@ -55,10 +54,11 @@ pub struct IkArgs {
     /// relative to the setup's folder) and write its output_motion_file, or --output. MODEL is not used.
     #[arg(long, value_name = "FILE.xml", conflicts_with_all = ["targets", "markers"])]
     pub setup: Option<PathBuf>,
-    /// A marker trial (.trc) to solve on MODEL (an .osim), every marker the model also has at weight 1.
+    /// A marker trial (.trc or .c3d) to solve on MODEL (an .osim), every marker the model also has
+    /// at weight 1.
     #[arg(
         long,
-        value_name = "FILE.trc",
+        value_name = "FILE.trc|FILE.c3d",
         conflicts_with = "targets",
         requires = "output"
     )]
@@ -82,6 +82,8 @@ pub struct IkArgs {
     /// Starting guess of the numerical solution: COORD=VALUE (degrees or metres); others at their defaults.
     #[arg(long, value_name = "COORD=VALUE", value_parser = coordinates::parse_set)]
     pub start: Vec<(String, f64)>,
+    #[command(flatten)]
+    pub c3d: C3dArgs,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -154,7 +156,7 @@ fn find_body(model: &Model, name: &str) -> Result<BodyId> {
 
 pub fn run(args: &IkArgs, global: &GlobalArgs) -> Result<()> {
     if let Some(setup) = &args.setup {
-        return run_setup(setup, args.output.as_deref(), global);
+        return run_setup(setup, args.output.as_deref(), &args.c3d, global);
     }
     if let Some(markers) = &args.markers {
         return run_markers(markers, args, global);
@@ -466,7 +468,12 @@ fn numerical_report(
 }
 
 /// `--setup`: the setup's trial, written where the setup says or to `output`.
-fn run_setup(setup_path: &Path, output: Option<&Path>, global: &GlobalArgs) -> Result<()> {
+fn run_setup(
+    setup_path: &Path,
+    output: Option<&Path>,
+    c3d: &C3dArgs,
+    global: &GlobalArgs,
+) -> Result<()> {
     let setup = read_ik_setup_file(setup_path)?;
     let motion_path = output
         .map(Path::to_path_buf)
@@ -481,12 +488,17 @@ fn run_setup(setup_path: &Path, output: Option<&Path>, global: &GlobalArgs) -> R
         &motion_path,
         &format!("{}_ik_marker_errors.sto", setup.name),
     );
-    let bar = progress_bar(global);
+    let bar = progress_bar(global, "IK");
     let started = Instant::now();
-    let run = solve_ik_setup(&setup, &IkSettings::default(), |done, total| {
-        bar.set_length(total as u64);
-        bar.set_position(done as u64);
-    })?;
+    let run = solve_ik_setup(
+        &setup,
+        &IkSettings::default(),
+        &c3d.settings(),
+        |done, total| {
+            bar.set_length(total as u64);
+            bar.set_position(done as u64);
+        },
+    )?;
     let elapsed = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
     warn_model(&run.model, global);
@@ -514,7 +526,7 @@ fn run_markers(markers_path: &Path, args: &IkArgs, global: &GlobalArgs) -> Resul
     }
     let model = read_osim_file(model_path)?;
     warn_model(&model, global);
-    let markers = read_trc_file(markers_path)?;
+    let markers = read_marker_file(markers_path, &args.c3d.settings())?;
     let mut tasks = IkTrialTasks {
         markers: marker_tasks_for_all(&model, &markers),
         time_range: args.time_range.as_deref().map(|r| (r[0], r[1])),
@@ -542,7 +554,7 @@ fn run_markers(markers_path: &Path, args: &IkArgs, global: &GlobalArgs) -> Resul
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default();
     let errors_path = beside(&motion_path, &format!("{stem}_marker_errors.sto"));
-    let bar = progress_bar(global);
+    let bar = progress_bar(global, "IK");
     let started = Instant::now();
     let trial = solve_ik_trial(
         &model,
@@ -581,19 +593,6 @@ fn warn_model(model: &OsimModel, global: &GlobalArgs) {
             model.model.name()
         ));
     }
-}
-
-/// A bar on stderr while frames are solved, only when stderr is a terminal and notes are wanted.
-fn progress_bar(global: &GlobalArgs) -> ProgressBar {
-    if global.quiet || !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(0);
-    bar.set_style(
-        ProgressStyle::with_template("IK {bar:40} {pos}/{len} frames, {eta} left")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    bar
 }
 
 /// Writes the motion and the marker errors, and prints the summary.

@@ -3,6 +3,7 @@
 pub mod anatomy;
 pub mod anthropometry;
 pub mod cg;
+pub mod convert;
 pub mod dynamics_check;
 pub mod examples;
 pub mod fd;

@@ -8,9 +8,10 @@ use borelli_core::motion::CubicSpline;
 use borelli_core::spatial::Vec3;
 
 use super::error::OpenSimFileError;
-use super::storage::{interpolate, read_storage_file, Table};
+use super::storage::{interpolate, read_load_table, Table};
 use super::text::read_text;
 use super::xml::{child, folder_of, Xml};
+use crate::c3d::C3dSettings;
 use crate::model_file::Location;
 
 /// An ExternalLoads file: a set of [`ExternalForce`]s and the data file that supplies them.
@@ -96,9 +97,10 @@ struct BoundForce {
 }
 
 impl ExternalLoads {
-    /// Reads the data file ([`ExternalLoads::data_file`]) and binds the forces to its columns (see
-    /// [`ExternalLoads::bind`]).
-    pub fn read_data(&self) -> Result<LoadData, OpenSimFileError> {
+    /// Reads the data file ([`ExternalLoads::data_file`]: a `.mot`/`.sto`, or a `.c3d` whose force
+    /// platforms are converted with `c3d`, see [`super::read_load_table`]) and binds the forces to
+    /// its columns (see [`ExternalLoads::bind`]).
+    pub fn read_data(&self, c3d: &C3dSettings) -> Result<LoadData, OpenSimFileError> {
         let path = self
             .data_file
             .as_ref()
@@ -106,7 +108,7 @@ impl ExternalLoads {
                 at: Location::file(self.origin.clone()),
                 what: "<datafile>, the table of the loads".to_string(),
             })?;
-        let table = read_storage_file(path)?;
+        let table = read_load_table(path, c3d)?;
         self.bind(table, &path.display().to_string())
     }
 
@@ -241,7 +243,7 @@ impl LoadData {
 ///
 /// ```no_run
 /// let loads = borelli_io::opensim::read_external_loads_file("subject01_walk1_grf.xml")?;
-/// let data = loads.read_data()?;
+/// let data = loads.read_data(&borelli_io::c3d::C3dSettings::default())?;
 /// for force in data.forces_at(0.5)? {
 ///     println!("{} on {}: {} N", force.name, force.body, force.force);
 /// }

@@ -19,6 +19,7 @@ use super::external_loads::{read_external_loads_file, AppliedForce, LoadData};
 use super::model::{read_osim_file, MotionType, OsimModel};
 use super::setup::{read_id_setup_file, IdSetup};
 use super::storage::{read_storage_file, Table};
+use crate::c3d::C3dSettings;
 
 /// The name OpenSim gives the table of generalized forces (its first header line).
 pub const ID_TABLE_NAME: &str = "Inverse Dynamics Generalized Forces";
@@ -111,8 +112,12 @@ pub struct IdSetupTrial {
 impl IdSetupTrial {
     /// Reads the setup at `path` and everything it names (model, coordinates, ExternalLoads and
     /// their data), relative paths against the setup's folder. `coordinates` replaces the setup's
-    /// `<coordinates_file>` when given.
-    pub fn read(path: &Path, coordinates: Option<&Path>) -> Result<IdSetupTrial, IdTrialError> {
+    /// `<coordinates_file>` when given; a `.c3d` ExternalLoads datafile is converted with `c3d`.
+    pub fn read(
+        path: &Path,
+        coordinates: Option<&Path>,
+        c3d: &C3dSettings,
+    ) -> Result<IdSetupTrial, IdTrialError> {
         let setup = read_id_setup_file(path)?;
         let missing = |what| IdTrialError::MissingSetting {
             setup: path.display().to_string(),
@@ -136,7 +141,7 @@ impl IdSetupTrial {
             .as_ref()
             .map(|file| {
                 read_external_loads_file(file)?
-                    .read_data()?
+                    .read_data(c3d)?
                     .with_cubic_splines()
             })
             .transpose()?;

@@ -23,7 +23,8 @@ use super::error::{IkTrialError, TableError};
 use super::model::{read_osim_file, MotionType, OsimModel};
 use super::setup::{CoordinateTarget, IkCoordinateTask, IkMarkerTask, IkSetup};
 use super::storage::{read_storage_file, Table};
-use super::trc::{read_trc_file, MarkerTable};
+use super::trc::{read_marker_file, MarkerTable};
+use crate::c3d::C3dSettings;
 
 /// Times within this of a time range's ends count as inside it, s: marker files round their times.
 const TIME_TOLERANCE: f64 = 1e-6;
@@ -243,18 +244,20 @@ pub fn solve_ik_trial(
     })
 }
 
-/// Runs an IK setup as OpenSim's tool does: reads its model, marker file and (for `from_file`
-/// tasks) coordinate file, and solves its time range with its tasks (see [`solve_ik_trial`]).
-/// Nothing is written; see [`IkTrial::motion`] and [`IkTrial::marker_errors`].
+/// Runs an IK setup as OpenSim's tool does: reads its model, marker file (a `.trc`, or a `.c3d`
+/// converted with `c3d`) and (for `from_file` tasks) coordinate file, and solves its time range
+/// with its tasks (see [`solve_ik_trial`]). Nothing is written; see [`IkTrial::motion`] and
+/// [`IkTrial::marker_errors`].
 pub fn solve_ik_setup(
     setup: &IkSetup,
     settings: &IkSettings,
+    c3d: &C3dSettings,
     progress: impl FnMut(usize, usize),
 ) -> Result<IkSetupTrial, IkTrialError> {
     let model_file = required(setup, &setup.model_file, "model_file")?;
     let marker_file = required(setup, &setup.marker_file, "marker_file")?;
     let model = read_osim_file(model_file)?;
-    let markers = read_trc_file(marker_file)?;
+    let markers = read_marker_file(marker_file, c3d)?;
     let needs_values = setup
         .coordinate_tasks
         .iter()

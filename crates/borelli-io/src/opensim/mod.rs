@@ -36,5 +36,5 @@ pub use setup::{
     read_id_setup_file, read_id_setup_str, read_ik_setup_file, read_ik_setup_str, CoordinateTarget,
     IdSetup, IkCoordinateTask, IkMarkerTask, IkSetup,
 };
-pub use storage::{read_storage_file, read_storage_str, write_storage, Table};
-pub use trc::{read_trc_file, read_trc_str, write_trc, LengthUnit, MarkerTable};
+pub use storage::{read_load_table, read_storage_file, read_storage_str, write_storage, Table};
+pub use trc::{read_marker_file, read_trc_file, read_trc_str, write_trc, LengthUnit, MarkerTable};

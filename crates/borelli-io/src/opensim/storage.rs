@@ -6,6 +6,8 @@ use std::path::Path;
 
 use super::error::{OpenSimFileError, TableError};
 use super::text::{end_of, found, lines, number, read_text, Line};
+use super::trc::is_c3d;
+use crate::c3d::{read_c3d_file, C3dSettings};
 
 /// A time-series table as OpenSim writes it in a `.mot` or `.sto` file: one column per label,
 /// one row per time stamp. Values are as the file has them: rotational columns are in degrees when
@@ -257,6 +259,20 @@ pub(super) fn interpolate(values: &[f64], row: usize, fraction: f64) -> f64 {
     match values.get(row + 1) {
         Some(next) if fraction > 0.0 => values[row] + fraction * (next - values[row]),
         _ => values[row],
+    }
+}
+
+/// Reads a table of ground reactions as OpenSim's tools accept it: a `.c3d` file's force
+/// platforms (by its extension, any case; see [`crate::c3d::read_c3d_bytes`]) converted with
+/// `c3d`, anything else as a `.mot`/`.sto` (see [`read_storage_str`]).
+pub fn read_load_table(
+    path: impl AsRef<Path>,
+    c3d: &C3dSettings,
+) -> Result<Table, OpenSimFileError> {
+    if is_c3d(path.as_ref()) {
+        Ok(read_c3d_file(path, c3d)?.ground_reactions)
+    } else {
+        read_storage_file(path)
     }
 }
 

@@ -6,6 +6,8 @@ use std::path::Path;
 
 use borelli_core::spatial::Vec3;
 
+use crate::c3d::{read_c3d_file, C3dSettings};
+
 use super::error::{OpenSimFileError, TableError};
 use super::storage::{first_bad_time, nearest};
 use super::text::{end_of, found, lines, number, read_text, Line};
@@ -207,6 +209,26 @@ impl MarkerTable {
 pub fn read_trc_file(path: impl AsRef<Path>) -> Result<MarkerTable, OpenSimFileError> {
     let (text, file) = read_text(path.as_ref())?;
     read_trc_str(&text, &file)
+}
+
+/// Reads the marker file at `path` as OpenSim's tools accept it: a `.c3d` file (by its extension,
+/// any case) through [`crate::c3d::read_c3d_file`] with `c3d`, anything else as a `.trc` (see
+/// [`read_trc_str`]).
+pub fn read_marker_file(
+    path: impl AsRef<Path>,
+    c3d: &C3dSettings,
+) -> Result<MarkerTable, OpenSimFileError> {
+    if is_c3d(path.as_ref()) {
+        Ok(read_c3d_file(path, c3d)?.markers)
+    } else {
+        read_trc_file(path)
+    }
+}
+
+/// Whether `path` names a C3D file (extension `c3d`, any case).
+pub(super) fn is_c3d(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("c3d"))
 }
 
 /// Reads `.trc` marker trajectories from `text`; `origin` names it in errors.
