@@ -33,8 +33,9 @@ pub use model::{
 };
 pub use muscle::{OsimMuscle, OsimMuscleKind};
 pub use setup::{
-    read_id_setup_file, read_id_setup_str, read_ik_setup_file, read_ik_setup_str, CoordinateTarget,
-    IdSetup, IkCoordinateTask, IkMarkerTask, IkSetup,
+    read_analyze_setup_file, read_analyze_setup_str, read_id_setup_file, read_id_setup_str,
+    read_ik_setup_file, read_ik_setup_str, AnalyzeSetup, CoordinateTarget, IdSetup,
+    IkCoordinateTask, IkMarkerTask, IkSetup, MuscleAnalysisSetup,
 };
 pub use storage::{read_load_table, read_storage_file, read_storage_str, write_storage, Table};
 pub use trc::{read_marker_file, read_trc_file, read_trc_str, write_trc, LengthUnit, MarkerTable};

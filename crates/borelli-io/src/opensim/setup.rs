@@ -1,6 +1,6 @@
-//! The setup files of OpenSim's inverse kinematics and inverse dynamics tools (FORMATS.md §5, §6):
-//! which model, data and time range, and the IK tasks' weights. Relative paths resolve against the
-//! setup file's folder, as OpenSim's tools resolve them.
+//! The setup files of OpenSim's inverse kinematics, inverse dynamics and analyze tools (FORMATS.md
+//! §5, §6): which model, data and time range, the IK tasks' weights, the muscle analysis' lists.
+//! Relative paths resolve against the setup file's folder, as OpenSim's tools resolve them.
 
 use std::path::{Path, PathBuf};
 
@@ -235,5 +235,104 @@ pub fn read_id_setup_str(
             .unwrap_or_default(),
         output_gen_force_file: xml.path(tool, "output_gen_force_file", &results_directory),
         results_directory,
+    })
+}
+
+/// An `<AnalyzeTool>` setup with its `<MuscleAnalysis>` (OpenSim's AnalyzeTool: the model's
+/// states along a coordinates file, an analysis recording each).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalyzeSetup {
+    /// The tool's `name` attribute: the first part of every results file's name.
+    pub name: String,
+    /// `<model_file>`, the `.osim` model.
+    pub model_file: Option<PathBuf>,
+    /// `<coordinates_file>`, the motion (`.mot`/`.sto`, IK output).
+    pub coordinates_file: Option<PathBuf>,
+    /// `<initial_time>` and `<final_time>`, s; `None` when either is absent: the whole motion.
+    pub time_range: Option<(f64, f64)>,
+    /// `<lowpass_cutoff_frequency_for_coordinates>`, Hz; `None` for OpenSim's −1 (not filtered).
+    pub lowpass_cutoff_frequency_for_coordinates: Option<f64>,
+    /// `<results_directory>` (default: the setup's folder).
+    pub results_directory: PathBuf,
+    /// The first `<MuscleAnalysis>` of `<AnalysisSet>`.
+    pub muscle_analysis: MuscleAnalysisSetup,
+}
+
+/// A `<MuscleAnalysis>`: which muscles, about which coordinates, and whether their moments too.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MuscleAnalysisSetup {
+    /// The analysis' `name` attribute (`MuscleAnalysis`), the middle part of its files' names.
+    pub name: String,
+    /// `<muscle_list>`; empty for `all`.
+    pub muscles: Vec<String>,
+    /// `<moment_arm_coordinate_list>`; empty for `all`.
+    pub moment_arm_coordinates: Vec<String>,
+    /// `<compute_moments>` (default true).
+    pub compute_moments: bool,
+}
+
+/// Reads the AnalyzeTool setup file at `path` (see [`read_analyze_setup_str`]).
+pub fn read_analyze_setup_file(path: impl AsRef<Path>) -> Result<AnalyzeSetup, OpenSimFileError> {
+    let path = path.as_ref();
+    let (text, file) = read_text(path)?;
+    read_analyze_setup_str(&text, &file, &folder_of(path))
+}
+
+/// Reads an `<AnalyzeTool>` setup from XML `text`; `origin` names it in errors and relative paths
+/// resolve against `folder`. The tool must have a `<MuscleAnalysis>` in `<AnalysisSet>`
+/// `<objects>`, whose `<muscle_list>` and `<moment_arm_coordinate_list>` are names separated by
+/// spaces (`all`, the default, for every one). Absent settings take OpenSim's defaults.
+pub fn read_analyze_setup_str(
+    text: &str,
+    origin: &str,
+    folder: &Path,
+) -> Result<AnalyzeSetup, OpenSimFileError> {
+    let xml = Xml::parse(text, origin)?;
+    let tool = xml.tool("AnalyzeTool")?;
+    let analysis = child(tool, "AnalysisSet")
+        .and_then(|set| child(set, "objects"))
+        .and_then(|objects| child(objects, "MuscleAnalysis"))
+        .ok_or_else(|| OpenSimFileError::Missing {
+            at: xml.at(tool),
+            what: "<MuscleAnalysis> in <AnalysisSet><objects>".to_string(),
+        })?;
+    let names = |tag: &str| {
+        let names: Vec<String> = xml
+            .text_of(analysis, tag)
+            .map(|(_, text)| text.split_whitespace().map(str::to_string).collect())
+            .unwrap_or_default();
+        if names.iter().any(|n| n.eq_ignore_ascii_case("all")) {
+            Vec::new()
+        } else {
+            names
+        }
+    };
+    let time_range = match (
+        xml.number(tool, "initial_time")?,
+        xml.number(tool, "final_time")?,
+    ) {
+        (Some(first), Some(last)) => Some((first, last)),
+        _ => None,
+    };
+    Ok(AnalyzeSetup {
+        name: tool.attribute("name").unwrap_or_default().to_string(),
+        model_file: xml.path(tool, "model_file", folder),
+        coordinates_file: xml.path(tool, "coordinates_file", folder),
+        time_range,
+        lowpass_cutoff_frequency_for_coordinates: xml
+            .number(tool, "lowpass_cutoff_frequency_for_coordinates")?
+            .filter(|&f| f > 0.0),
+        results_directory: xml
+            .path(tool, "results_directory", folder)
+            .unwrap_or_else(|| folder.to_path_buf()),
+        muscle_analysis: MuscleAnalysisSetup {
+            name: analysis
+                .attribute("name")
+                .unwrap_or("MuscleAnalysis")
+                .to_string(),
+            muscles: names("muscle_list"),
+            moment_arm_coordinates: names("moment_arm_coordinate_list"),
+            compute_moments: xml.flag(analysis, "compute_moments")?.unwrap_or(true),
+        },
     })
 }

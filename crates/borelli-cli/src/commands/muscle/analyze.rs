@@ -1,50 +1,87 @@
 //! `borelli muscle analyze`: every muscle of a model over a motion — muscle–tendon length and
 //! velocity, the moment arm about every coordinate it crosses, and, for muscles with Hill-type
 //! parameters, the fibre length, pennation angle and tendon force at a given activation (and passive,
-//! at none) from the muscle–tendon equilibrium — as a CSV and SVG plots.
+//! at none) from the muscle–tendon equilibrium — as a CSV and SVG plots; over a recorded motion
+//! (`--motion`) or an OpenSim AnalyzeTool setup (`--setup`), also the `.sto` tables OpenSim's
+//! MuscleAnalysis writes.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use borelli_core::kinematics::{forward_kinematics, moment_arms, muscle_length};
 use borelli_core::model::{Coordinate, CoordinateId, Data, Model, MuscleId};
 use borelli_core::motion::{CoordinateRange, ProfileKind, TrajectorySpec};
-use borelli_core::muscle::{CurveSet, HillTypeMuscle, MuscleTendonEquilibrium};
+use borelli_core::muscle::{
+    CurveSet, HillTypeMuscle, MuscleTendonEquilibrium, MuscleTendonParameters, TendonModel,
+};
+use borelli_io::opensim::{
+    read_analyze_setup_file, read_osim_file, read_storage_file, write_storage, IdTrial,
+    IdTrialSettings, OsimModel,
+};
 use clap::Args;
 use serde_json::{json, Value};
 
 use super::{cell, parse_activation, set_key, CurvesArg, Files, TendonArg};
 use crate::coordinates::{self, to_user, unit};
 use crate::model_arg::ModelArgs;
-use crate::output::{csv_bytes, json_num, num, range_and_peak, Format, GlobalArgs, Report, Table};
+use crate::output::{
+    csv_bytes, json_num, num, progress_bar, range_and_peak, Format, GlobalArgs, Report, Table,
+};
 use crate::parse::parse_trajectory;
 use crate::plot::{render_svg, LinePlot, Series};
 
 /// Analyse every muscle of a model over a motion: muscle_analysis.csv and plots of lengths, moment
 /// arms, pennation and tendon forces, written into the output directory.
 ///
-/// Muscles with Hill-type parameters (the NotesBook arm's and elbow's biceps) get their fibre
-/// length, pennation angle and tendon force from the muscle–tendon equilibrium at the motion's
-/// muscle–tendon velocity; the others get their geometry only, and the summary says so.
+/// Muscles with Hill-type parameters (the NotesBook arm's and elbow's biceps, an OpenSim model's
+/// muscles) get their fibre length, pennation angle and tendon force from the muscle–tendon
+/// equilibrium at the motion's muscle–tendon velocity; the others get their geometry only, and the
+/// summary says so.
+///
+/// The motion is a synthetic --trajectory, a recorded --motion (a .mot/.sto of coordinates, as IK
+/// writes it, on an .osim MODEL), or the coordinates file of an OpenSim AnalyzeTool --setup with a
+/// MuscleAnalysis. A recorded motion is prepared as OpenSim's tools prepare it (padded, optionally
+/// low-pass filtered, splined for the speeds) and also written as OpenSim's MuscleAnalysis tables:
+/// NAME_MuscleAnalysis_Length.sto, _FiberLength.sto, _TendonLength.sto, _MomentArm_COORD.sto and,
+/// with compute_moments, _Moment_COORD.sto (tendon force × moment arm at --activation).
 #[derive(Debug, Args)]
 #[command(after_help = "Examples:
   borelli muscle analyze notesbook-elbow --trajectory cycloidal:elbow_flexion=0..145:2
   borelli muscle analyze notesbook-elbow --trajectory linear:elbow_flexion=145..0:1 --activation 0.5 --tendon rigid
-  borelli muscle analyze notesbook-arm --curves degroote2016 --output arm-muscles")]
+  borelli muscle analyze notesbook-arm --curves degroote2016 --output arm-muscles
+  borelli muscle analyze subject01_simbody.osim --motion subject01_walk1_ik.mot --lowpass 6 --time-range 0.5 1.5
+  borelli muscle analyze --setup Setup_Analyze.xml")]
 pub struct AnalyzeArgs {
     #[command(flatten)]
     pub model: ModelArgs,
     /// The motion: KIND:COORD=FROM..TO[,COORD=FROM..TO…]:DURATION, KIND one of cycloidal, linear,
     /// quintic (degrees, metres, seconds) [default: every unlocked coordinate with a finite range
     /// from its minimum to its maximum, cycloidal, 2 s].
-    #[arg(long, value_name = "SPEC", value_parser = parse_trajectory)]
+    #[arg(long, value_name = "SPEC", value_parser = parse_trajectory, conflicts_with_all = ["motion", "setup"])]
     pub trajectory: Option<TrajectorySpec>,
-    /// Samples of the motion, first and last included.
+    /// A recorded motion (.mot/.sto of coordinates: rotational ones in degrees when its header says
+    /// inDegrees=yes) on an .osim MODEL, analysed at its own time stamps.
+    #[arg(long, value_name = "FILE.mot", conflicts_with = "setup")]
+    pub motion: Option<PathBuf>,
+    /// Low-pass cutoff for --motion's coordinates, Hz (OpenSim's padded, zero-phase third-order
+    /// Butterworth filter) [default: not filtered].
+    #[arg(long, value_name = "HZ", requires = "motion")]
+    pub lowpass: Option<f64>,
+    /// First and last times of --motion analysed, s [default: the whole motion].
+    #[arg(long, num_args = 2, value_names = ["A", "B"], requires = "motion")]
+    pub time_range: Option<Vec<f64>>,
+    /// An OpenSim AnalyzeTool setup (.xml) with a MuscleAnalysis: its model, coordinates file, time
+    /// range, low-pass cutoff, muscle and coordinate lists, paths relative to the setup file;
+    /// written to its results_directory, or --output. MODEL is not used.
+    #[arg(long, value_name = "SETUP.xml")]
+    pub setup: Option<PathBuf>,
+    /// Samples of a --trajectory, first and last included.
     #[arg(long, default_value_t = 101, value_parser = clap::value_parser!(u32).range(2..=100_000))]
     pub samples: u32,
-    /// Directory the files are written into (created if missing).
-    #[arg(long, short, value_name = "DIR", default_value = "muscle-analysis")]
-    pub output: PathBuf,
+    /// Directory the files are written into (created if missing) [default: muscle-analysis; with
+    /// --setup, its results_directory].
+    #[arg(long, short, value_name = "DIR")]
+    pub output: Option<PathBuf>,
     /// Published curve sets of the Hill-type muscles.
     #[arg(long, value_enum, value_name = "SET", default_value_t = CurvesArg::Both)]
     pub curves: CurvesArg,
@@ -135,7 +172,97 @@ fn fibre_sample(
 /// A moment arm counts as crossing above this magnitude, m.
 const CROSSING_ARM: f64 = 1e-9;
 
+/// The motion analysed: sample times (s), q (len nq) and q̇ (len nv) per sample, the coordinates
+/// that move, and its description for titles.
+struct Motion {
+    times: Vec<f64>,
+    q: Vec<Vec<f64>>,
+    v: Vec<Vec<f64>>,
+    moving: Vec<CoordinateId>,
+    description: String,
+}
+
+/// Where and how the OpenSim MuscleAnalysis tables are written.
+struct OpenSimTables {
+    /// `<tool name>_<analysis name>`, the start of every file name.
+    prefix: String,
+    /// The coordinates of the MomentArm_ and Moment_ tables.
+    coordinates: Vec<CoordinateId>,
+    compute_moments: bool,
+}
+
+/// The muscles' Hill-type parameters and curves as the model gives them.
+struct Muscles<'a> {
+    args: &'a AnalyzeArgs,
+    osim: Option<&'a OsimModel>,
+}
+
+impl Muscles<'_> {
+    fn parameters(&self, name: &str) -> Option<MuscleTendonParameters> {
+        match self.osim {
+            Some(osim) => osim
+                .muscles
+                .iter()
+                .find(|m| m.name == name)
+                .map(|m| m.parameters),
+            None => self.args.model.hill_parameters(name),
+        }
+    }
+
+    /// The curves and tendon of the muscle's own class, for OpenSim's tables (else the first of
+    /// --curves and --tendon).
+    fn own(&self, name: &str, sets: &[CurveSet]) -> (CurveSet, TendonModel) {
+        let own = self
+            .osim
+            .and_then(|osim| osim.muscles.iter().find(|m| m.name == name));
+        (
+            own.and_then(|m| m.curves).unwrap_or(sets[0]),
+            own.map_or(self.args.tendon.model(), |m| m.tendon),
+        )
+    }
+}
+
 pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
+    if let Some(setup) = &args.setup {
+        return run_setup(setup, args, global);
+    }
+    if let Some(file) = &args.motion {
+        let model = &args.model.model;
+        if !model.to_ascii_lowercase().ends_with(".osim") {
+            bail!("--motion needs an OpenSim model (.osim) as MODEL, found '{model}'");
+        }
+        let settings = IdTrialSettings {
+            lowpass_cutoff: args.lowpass,
+            time_range: args.time_range.as_deref().map(|r| (r[0], r[1])),
+        };
+        let (trial, motion) = recorded_motion(read_osim_file(model)?, file, settings)?;
+        let osim = trial.osim();
+        warn_model(osim, global);
+        let name = osim.model.name().to_string();
+        let tables = OpenSimTables {
+            prefix: format!("{name}_MuscleAnalysis"),
+            coordinates: (0..osim.model.coordinates().len())
+                .map(CoordinateId)
+                .collect(),
+            compute_moments: true,
+        };
+        let muscles: Vec<MuscleId> = (0..osim.model.muscles().len()).map(MuscleId).collect();
+        let dir = args.output.clone().unwrap_or_else(default_output);
+        let hill = Muscles {
+            args,
+            osim: Some(osim),
+        };
+        return analyse(
+            &osim.model,
+            &hill,
+            &muscles,
+            &motion,
+            &dir,
+            Some(&tables),
+            args,
+            global,
+        );
+    }
     let model = args.model.load()?;
     if model.muscles().is_empty() {
         bail!("model '{}' has no muscles to analyse", model.name());
@@ -146,12 +273,177 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
     };
     let (trajectory, moving) = coordinates::resolve_trajectory(&model, &spec, global)?;
     let samples = trajectory.sample(args.samples as usize)?;
-    let sets = args.curves.sets();
-    let n = samples.times.len();
+    let motion = Motion {
+        times: samples.times,
+        q: samples.q,
+        v: samples.v,
+        moving,
+        description: spec.to_string(),
+    };
+    let muscles: Vec<MuscleId> = (0..model.muscles().len()).map(MuscleId).collect();
+    let dir = args.output.clone().unwrap_or_else(default_output);
+    let hill = Muscles { args, osim: None };
+    analyse(&model, &hill, &muscles, &motion, &dir, None, args, global)
+}
 
-    let mut histories: Vec<MuscleHistory> = (0..model.muscles().len())
-        .map(|m| MuscleHistory {
-            id: MuscleId(m),
+fn default_output() -> PathBuf {
+    PathBuf::from("muscle-analysis")
+}
+
+/// The model's parts Borelli does not represent, on stderr.
+fn warn_model(osim: &OsimModel, global: &GlobalArgs) {
+    if !osim.warnings.is_empty() {
+        global.note(format!(
+            "{} parts of model '{}' are not represented (wrap surfaces, moving path points); muscle paths go through the fixed points only",
+            osim.warnings.len(),
+            osim.model.name()
+        ));
+    }
+}
+
+/// A recorded motion on `osim`: the coordinates file prepared as OpenSim's AnalyzeTool prepares
+/// it — padded, resampled and low-pass filtered when a cutoff is given, rotational columns in
+/// radians, quintic splines for q and q̇ — the same preparation as the InverseDynamicsTool's,
+/// analysed at the file's own time stamps in the range.
+fn recorded_motion(
+    osim: OsimModel,
+    file: &Path,
+    settings: IdTrialSettings,
+) -> Result<(IdTrial, Motion)> {
+    let table = read_storage_file(file)?;
+    let origin = file.display().to_string();
+    let trial = IdTrial::new(osim, &table, &origin, None, settings)?;
+    let model = &trial.osim().model;
+    let times = trial.times().to_vec();
+    let (mut q, mut v) = (
+        Vec::with_capacity(times.len()),
+        Vec::with_capacity(times.len()),
+    );
+    for &t in &times {
+        let (qi, vi, _) = trial.state_at(t);
+        q.push(qi);
+        v.push(vi);
+    }
+    let moving = model
+        .coordinates()
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| table.column(&c.name).is_some())
+        .map(|(i, _)| CoordinateId(i))
+        .collect();
+    let motion = Motion {
+        times,
+        q,
+        v,
+        moving,
+        description: origin,
+    };
+    Ok((trial, motion))
+}
+
+/// `--setup`: the AnalyzeTool's MuscleAnalysis, written to its results directory or --output.
+fn run_setup(path: &Path, args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
+    let setup = read_analyze_setup_file(path)?;
+    let missing = |what: &str| anyhow::anyhow!("{}: the setup names no {what}", path.display());
+    let model_file = setup
+        .model_file
+        .as_ref()
+        .ok_or_else(|| missing("<model_file>"))?;
+    let coordinates = setup
+        .coordinates_file
+        .as_ref()
+        .ok_or_else(|| missing("<coordinates_file>"))?;
+    let settings = IdTrialSettings {
+        lowpass_cutoff: setup.lowpass_cutoff_frequency_for_coordinates,
+        time_range: setup.time_range,
+    };
+    let (trial, motion) = recorded_motion(read_osim_file(model_file)?, coordinates, settings)
+        .with_context(|| format!("--setup {}", path.display()))?;
+    let osim = trial.osim();
+    warn_model(osim, global);
+    let model = &osim.model;
+    let analysis = &setup.muscle_analysis;
+    let muscles = if analysis.muscles.is_empty() {
+        (0..model.muscles().len()).map(MuscleId).collect()
+    } else {
+        analysis
+            .muscles
+            .iter()
+            .map(|name| {
+                model.muscle_id(name).with_context(|| {
+                    format!(
+                        "{}: <muscle_list> names '{name}', which model '{}' does not have",
+                        path.display(),
+                        model.name()
+                    )
+                })
+            })
+            .collect::<Result<Vec<_>>>()?
+    };
+    let coordinates = if analysis.moment_arm_coordinates.is_empty() {
+        (0..model.coordinates().len()).map(CoordinateId).collect()
+    } else {
+        analysis
+            .moment_arm_coordinates
+            .iter()
+            .map(|name| {
+                model.coordinate_id(name).with_context(|| {
+                    format!(
+                        "{}: <moment_arm_coordinate_list> names '{name}', which model '{}' does not have",
+                        path.display(),
+                        model.name()
+                    )
+                })
+            })
+            .collect::<Result<Vec<_>>>()?
+    };
+    let tables = OpenSimTables {
+        prefix: format!("{}_{}", setup.name, analysis.name),
+        coordinates,
+        compute_moments: analysis.compute_moments,
+    };
+    let dir = args
+        .output
+        .clone()
+        .unwrap_or_else(|| setup.results_directory.clone());
+    let hill = Muscles {
+        args,
+        osim: Some(osim),
+    };
+    analyse(
+        model,
+        &hill,
+        &muscles,
+        &motion,
+        &dir,
+        Some(&tables),
+        args,
+        global,
+    )
+}
+
+/// Every muscle of `muscles` over `motion`: the CSV, the plots and the summary, and OpenSim's
+/// tables when `tables` says how.
+#[allow(clippy::too_many_arguments)]
+fn analyse(
+    model: &Model,
+    hill: &Muscles,
+    muscles: &[MuscleId],
+    motion: &Motion,
+    dir: &Path,
+    tables: Option<&OpenSimTables>,
+    args: &AnalyzeArgs,
+    global: &GlobalArgs,
+) -> Result<()> {
+    if muscles.is_empty() {
+        bail!("model '{}' has no muscles to analyse", model.name());
+    }
+    let sets = args.curves.sets();
+    let n = motion.times.len();
+    let mut histories: Vec<MuscleHistory> = muscles
+        .iter()
+        .map(|&id| MuscleHistory {
+            id,
             length: Vec::with_capacity(n),
             velocity: Vec::with_capacity(n),
             arms: Vec::with_capacity(n),
@@ -159,23 +451,27 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
             fibres: Vec::new(),
         })
         .collect();
-    let mut data = Data::new(&model);
+    let mut data = Data::new(model);
     let mut arms = vec![0.0; model.nv()];
+    let bar = progress_bar(global, "muscles");
+    bar.set_length(n as u64);
     for i in 0..n {
-        forward_kinematics(&model, &mut data, &samples.q[i])?;
+        forward_kinematics(model, &mut data, &motion.q[i])?;
         for h in &mut histories {
-            h.length.push(muscle_length(&model, &data, h.id));
-            moment_arms(&model, &mut data, h.id, &mut arms)?;
+            h.length.push(muscle_length(model, &data, h.id));
+            moment_arms(model, &mut data, h.id, &mut arms)?;
             // dL/dt = Σ (∂L/∂q) q̇ = −Σ r q̇.
             let velocity: f64 = -arms
                 .iter()
-                .zip(&samples.v[i])
+                .zip(&motion.v[i])
                 .map(|(r, v)| r * v)
                 .sum::<f64>();
             h.velocity.push(velocity);
             h.arms.push(arms.clone());
         }
+        bar.inc(1);
     }
+    bar.finish_and_clear();
     for h in &mut histories {
         h.crossed = (0..model.coordinates().len())
             .map(CoordinateId)
@@ -185,7 +481,7 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
             })
             .collect();
         let name = &model.muscle(h.id).name;
-        let Some(parameters) = args.model.hill_parameters(name) else {
+        let Some(parameters) = hill.parameters(name) else {
             continue;
         };
         for set in &sets {
@@ -194,23 +490,13 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
                 curves: *set,
                 tendon: args.tendon.model(),
             };
-            let fibres = (0..n)
-                .map(|i| {
-                    fibre_sample(&unit, h.length[i], h.velocity[i], args.activation).with_context(
-                        || {
-                            format!(
-                                "{name} ({}, {} tendon) at t = {} s",
-                                set.name(),
-                                args.tendon.name(),
-                                num(samples.times[i], 4)
-                            )
-                        },
-                    )
-                })
-                .collect::<Result<Vec<_>>>()?;
+            let fibres = fibre_history(&unit, h, &motion.times, args.activation, name, args)?;
             h.fibres.push((*set, fibres));
         }
     }
+    let samples = motion;
+    let moving = &motion.moving;
+    let spec = &motion.description;
 
     // Along one coordinate the plots read against it (the book's joint-angle plots); else time.
     let along: Option<&Coordinate> = match moving.as_slice() {
@@ -233,10 +519,15 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
         points: (0..n).map(|i| (x_values[i], values(i))).collect(),
     };
 
-    let mut files = Files::in_dir(&args.output)?;
+    let mut files = Files::in_dir(dir)?;
+    if let Some(tables) = tables {
+        write_opensim_tables(
+            &mut files, model, hill, &histories, motion, tables, &sets, args,
+        )?;
+    }
     files.write(
         "muscle_analysis.csv",
-        &analysis_csv(&model, &moving, &samples.times, &samples.q, &histories)?,
+        &analysis_csv(model, moving, &samples.times, &samples.q, &histories)?,
         "per sample: coordinates; per muscle: length, velocity, moment arms; fibre length, \
          pennation, tendon and passive force where Hill-type parameters exist",
     )?;
@@ -321,7 +612,7 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
         )?;
     }
 
-    let (summary, summary_json) = summary(&model, &histories, args);
+    let (summary, summary_json) = summary(model, &histories, args);
     if global.format != Format::Table {
         // The table shows its notes; other formats carry the facts in their fields.
         for note in &summary.notes {
@@ -332,7 +623,7 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
     Report {
         json: json!({
             "model": model.name(),
-            "trajectory": spec.to_string(),
+            "trajectory": spec,
             "samples": n,
             "activation": json_num(args.activation),
             "tendon": args.tendon.name(),
@@ -342,6 +633,150 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
         tables: vec![summary, files_table],
     }
     .print(global.format)
+}
+
+/// One Hill-type unit's fibre states over the motion.
+fn fibre_history(
+    unit: &HillTypeMuscle,
+    h: &MuscleHistory,
+    times: &[f64],
+    activation: f64,
+    name: &str,
+    args: &AnalyzeArgs,
+) -> Result<Vec<FibreSample>> {
+    (0..times.len())
+        .map(|i| {
+            fibre_sample(unit, h.length[i], h.velocity[i], activation).with_context(|| {
+                format!(
+                    "{name} ({}, {} tendon) at t = {} s",
+                    unit.curves.name(),
+                    args.tendon.name(),
+                    num(times[i], 4)
+                )
+            })
+        })
+        .collect()
+}
+
+/// OpenSim's MuscleAnalysis tables (OpenSim's `MuscleAnalysis` analysis, its storages `Length`,
+/// `FiberLength`, `TendonLength`, `MomentArm_<coordinate>` and `Moment_<coordinate>`), one column
+/// per muscle. Fibre and tendon lengths come from the equilibrium with the muscle's own curves
+/// and tendon at --activation (the tendon length l_MT − l_M cos α; a slack unit's tendon at its
+/// slack length, its fibre NaN); a moment is the tendon force times the moment arm.
+#[allow(clippy::too_many_arguments)]
+fn write_opensim_tables(
+    files: &mut Files,
+    model: &Model,
+    hill: &Muscles,
+    histories: &[MuscleHistory],
+    motion: &Motion,
+    tables: &OpenSimTables,
+    sets: &[CurveSet],
+    args: &AnalyzeArgs,
+) -> Result<()> {
+    let labels: Vec<String> = histories
+        .iter()
+        .map(|h| model.muscle(h.id).name.clone())
+        .collect();
+    let n = motion.times.len();
+    let mut fibre = Vec::with_capacity(histories.len());
+    let mut tendon = Vec::with_capacity(histories.len());
+    let mut force = Vec::with_capacity(histories.len());
+    for h in histories {
+        let name = &model.muscle(h.id).name;
+        match hill.parameters(name) {
+            Some(parameters) => {
+                let (curves, tendon_model) = hill.own(name, sets);
+                let unit = HillTypeMuscle {
+                    parameters,
+                    curves,
+                    tendon: tendon_model,
+                };
+                let states = fibre_history(&unit, h, &motion.times, args.activation, name, args)?;
+                fibre.push(states.iter().map(|f| f.fibre_length).collect::<Vec<_>>());
+                tendon.push(
+                    states
+                        .iter()
+                        .zip(&h.length)
+                        .map(|(f, length)| {
+                            if f.fibre_length.is_nan() {
+                                parameters.tendon_slack_length
+                            } else {
+                                length - f.fibre_length * f.pennation.cos()
+                            }
+                        })
+                        .collect::<Vec<_>>(),
+                );
+                force.push(states.iter().map(|f| f.tendon_force).collect::<Vec<_>>());
+            }
+            None => {
+                fibre.push(vec![f64::NAN; n]);
+                tendon.push(vec![f64::NAN; n]);
+                force.push(vec![f64::NAN; n]);
+            }
+        }
+    }
+    let mut write = |store: &str, columns: Vec<Vec<f64>>, content: String| -> Result<()> {
+        let table = borelli_io::opensim::Table::new(
+            store,
+            labels.clone(),
+            motion.times.clone(),
+            columns,
+            true,
+        )?;
+        files.write(
+            &format!("{}_{store}.sto", tables.prefix),
+            write_storage(&table, 8).as_bytes(),
+            content,
+        )
+    };
+    write(
+        "Length",
+        histories.iter().map(|h| h.length.clone()).collect(),
+        "OpenSim MuscleAnalysis: muscle–tendon lengths (m)".into(),
+    )?;
+    write(
+        "FiberLength",
+        fibre,
+        "OpenSim MuscleAnalysis: fibre lengths (m)".into(),
+    )?;
+    write(
+        "TendonLength",
+        tendon,
+        "OpenSim MuscleAnalysis: tendon lengths (m)".into(),
+    )?;
+    for &c in &tables.coordinates {
+        let coordinate = model.coordinate(c);
+        let k = coordinate.v_index;
+        let arms: Vec<Vec<f64>> = histories
+            .iter()
+            .map(|h| h.arms.iter().map(|a| a[k]).collect())
+            .collect();
+        if tables.compute_moments {
+            let moments = arms
+                .iter()
+                .zip(&force)
+                .map(|(r, f)| r.iter().zip(f).map(|(r, f)| r * f).collect())
+                .collect();
+            write(
+                &format!("Moment_{}", coordinate.name),
+                moments,
+                format!(
+                    "OpenSim MuscleAnalysis: moments about {} (N·m or N)",
+                    coordinate.name
+                ),
+            )?;
+        }
+        write(
+            &format!("MomentArm_{}", coordinate.name),
+            arms,
+            format!(
+                "OpenSim MuscleAnalysis: moment arms about {} (m)",
+                coordinate.name
+            ),
+        )?;
+    }
+    Ok(())
 }
 
 fn summary(model: &Model, histories: &[MuscleHistory], args: &AnalyzeArgs) -> (Table, Value) {
