@@ -34,7 +34,8 @@ FILES = ["subject01_Setup_IK.xml", "subject01_simbody.osim", "subject01_walk1.tr
 
 
 def ensure_venv():
-    """Re-runs this script inside a venv that has OpenSim, making the venv the first time."""
+    """Re-runs the running script (this one, or another bench script that imports it) inside a
+    venv that has OpenSim, making the venv the first time."""
     if os.environ.get("BORELLI_IN_OPENSIM_VENV") == "1":
         return
     python = VENV / "bin" / "python"
@@ -43,7 +44,8 @@ def ensure_venv():
         subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
         subprocess.run([str(python), "-m", "pip", "install", "-q", "opensim==4.6"], check=True)
     env = dict(os.environ, BORELLI_IN_OPENSIM_VENV="1")
-    os.execve(str(python), [str(python), __file__, *sys.argv[1:]], env)
+    script = os.path.abspath(sys.argv[0])
+    os.execve(str(python), [str(python), script, *sys.argv[1:]], env)
 
 
 def borelli_binary():
