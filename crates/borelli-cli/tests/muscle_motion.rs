@@ -203,3 +203,27 @@ fn analyze_setup_writes_opensims_named_tables_with_the_moment_arms_of_motion_fla
         .iter()
         .all(|r| r.abs() > 0.01));
 }
+
+#[test]
+fn motion_flags_name_what_is_wrong() {
+    let (Some(model), Some(motion)) = (
+        fixture("subject01_simbody.osim"),
+        fixture("OutputReference/subject01_walk1_ik.mot"),
+    ) else {
+        return;
+    };
+    let run = |extra: &[&str]| {
+        let mut args = vec!["muscle", "analyze", model.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let o = borelli(&args);
+        assert_eq!(o.status.code(), Some(1), "{extra:?}");
+        common::stderr(&o)
+    };
+    let motion = motion.to_str().unwrap();
+    let reversed = run(&["--motion", motion, "--time-range", "1.5", "0.5"]);
+    assert!(reversed.contains("--time-range 1.5 0.5"), "{reversed}");
+    let not_osim = borelli(&["muscle", "analyze", "notesbook-elbow", "--motion", motion]);
+    assert!(common::stderr(&not_osim).contains("needs an OpenSim model (.osim)"));
+    let missing = run(&["--motion", "no-such-walk.mot"]);
+    assert!(missing.contains("no-such-walk.mot"), "{missing}");
+}

@@ -138,7 +138,8 @@ pub fn read_c3d_file(
 /// (the C3D user guide; Kistler and AMTI manuals). The reaction on the subject is the opposite
 /// of the measured load: −R F at O + R (px, py, z₀), torque −R (0, 0, Tz), each then rotated by
 /// [`C3dSettings::axes`]. Moment channels in `N.mm` (`ANALOG:UNITS`) are scaled to N·m; without a
-/// unit they are taken as N times `POINT:UNITS`.
+/// unit they are taken as N times `POINT:UNITS`. The channels are taken as zeroed: the baseline
+/// frames of `FORCE_PLATFORM:ZERO` are not subtracted.
 ///
 /// Errors name the file: one that is not C3D (a bad header, too short), a unit or parameter this
 /// reader does not know, a platform of another type (type 4's calibration matrix is not

@@ -231,9 +231,15 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
         if !model.to_ascii_lowercase().ends_with(".osim") {
             bail!("--motion needs an OpenSim model (.osim) as MODEL, found '{model}'");
         }
+        let time_range = args.time_range.as_deref().map(|r| (r[0], r[1]));
+        if let Some((a, b)) = time_range {
+            if !(a.is_finite() && b.is_finite() && a <= b) {
+                bail!("--time-range {a} {b}: the first time must be finite and not after the last");
+            }
+        }
         let settings = IdTrialSettings {
             lowpass_cutoff: args.lowpass,
-            time_range: args.time_range.as_deref().map(|r| (r[0], r[1])),
+            time_range,
         };
         let (trial, motion) = recorded_motion(read_osim_file(model)?, file, settings)?;
         let osim = trial.osim();
@@ -353,6 +359,14 @@ fn run_setup(path: &Path, args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()>
         .coordinates_file
         .as_ref()
         .ok_or_else(|| missing("<coordinates_file>"))?;
+    if let Some((a, b)) = setup.time_range {
+        if a > b {
+            bail!(
+                "{}: <initial_time> {a} is after <final_time> {b}",
+                path.display()
+            );
+        }
+    }
     let settings = IdTrialSettings {
         lowpass_cutoff: setup.lowpass_cutoff_frequency_for_coordinates,
         time_range: setup.time_range,
