@@ -26,7 +26,7 @@ fn walk_c3d(dir: &Path) -> Option<PathBuf> {
         return None;
     };
     let c3d = dir.join("walk.c3d");
-    gait_c3d::write_gait_c3d(&trc, &grf, &c3d, &[]);
+    gait_c3d::write_gait_c3d(&trc, &grf, &c3d, &[], gait_c3d::Storage::Float);
     Some(c3d)
 }
 

@@ -12,6 +12,8 @@ use borelli_io::opensim::{
 
 #[path = "shared/gait_c3d.rs"]
 mod gait_c3d;
+
+use gait_c3d::Storage;
 mod shared;
 
 fn fixture(relative: &str) -> Option<PathBuf> {
@@ -26,7 +28,7 @@ fn z_up() -> C3dSettings {
 }
 
 /// The walk as a C3D in `dir`, with marker 3 lost in frames 10 and 11.
-fn walk_c3d(dir: &Path) -> Option<(PathBuf, PathBuf, PathBuf)> {
+fn walk_c3d(dir: &Path, storage: Storage) -> Option<(PathBuf, PathBuf, PathBuf)> {
     let (Some(trc), Some(grf)) = (
         fixture("subject01_walk1.trc"),
         fixture("subject01_walk1_grf.mot"),
@@ -34,14 +36,25 @@ fn walk_c3d(dir: &Path) -> Option<(PathBuf, PathBuf, PathBuf)> {
         return None;
     };
     let c3d = dir.join("walk.c3d");
-    gait_c3d::write_gait_c3d(&trc, &grf, &c3d, &[(10, 3), (11, 3)]);
+    gait_c3d::write_gait_c3d(&trc, &grf, &c3d, &[(10, 3), (11, 3)], storage);
     Some((c3d, trc, grf))
 }
 
 #[test]
 fn c3d_markers_of_the_gait_walk_equal_its_trc_to_single_precision() {
+    // f32 millimetres near 1 m carry 6e-5 mm.
+    markers_equal_the_trc(Storage::Float, 1e-7);
+}
+
+#[test]
+fn c3d_markers_of_the_gait_walk_in_integers_equal_its_trc_to_half_a_count() {
+    // Counts of 0.1 mm: each coordinate within 0.05 mm, the position within √3 × 0.05 mm.
+    markers_equal_the_trc(Storage::Integer, 8.67e-5);
+}
+
+fn markers_equal_the_trc(storage: Storage, tolerance: f64) {
     let dir = tempfile::tempdir().unwrap();
-    let Some((c3d, trc, _)) = walk_c3d(dir.path()) else {
+    let Some((c3d, trc, _)) = walk_c3d(dir.path(), storage) else {
         return;
     };
     let from_trc = read_trc_file(&trc).unwrap();
@@ -68,9 +81,8 @@ fn c3d_markers_of_the_gait_walk_equal_its_trc_to_single_precision() {
             worst = worst.max(error);
         }
     }
-    // f32 millimetres near 1 m carry 6e-5 mm.
-    assert!(worst < 1e-7, "worst marker difference {worst} m");
-    assert!(worst > 0.0, "single precision cannot hold every .trc digit");
+    assert!(worst < tolerance, "worst marker difference {worst} m");
+    assert!(worst > 0.0, "the storage cannot hold every .trc digit");
 
     // As recorded, the lab's +Z (up) stays +Z.
     let as_recorded = read_c3d_file(&c3d, &C3dSettings::default())
@@ -78,13 +90,27 @@ fn c3d_markers_of_the_gait_walk_equal_its_trc_to_single_precision() {
         .markers;
     let p = from_trc.position(0, 0).unwrap();
     let q = as_recorded.position(0, 0).unwrap();
-    assert!((q - gait_c3d::to_lab(p)).norm() < 1e-7);
+    assert!((q - gait_c3d::to_lab(p)).norm() < tolerance);
 }
 
 #[test]
 fn c3d_force_platforms_of_the_gait_walk_give_back_its_grf_mot() {
+    grf_equals_the_mot(Storage::Float, [2e-4, 1e-6, 1e-4, 1e-3]);
+}
+
+#[test]
+fn c3d_force_platforms_of_the_gait_walk_in_integers_give_back_its_grf_mot() {
+    // Half a count is 0.025 N per force channel (four add up in the type 3 plate's Fz) and
+    // 0.005 N·m per moment channel; a force error of 0.1 N a metre from ground's origin moves the
+    // moment about it by 0.1 N·m.
+    grf_equals_the_mot(Storage::Integer, [0.125, 5e-4, 0.05, 0.15]);
+}
+
+/// The GRF read back against the .mot: largest errors of force (N), centre of pressure (m), free
+/// torque (N·m) and moment about ground's origin (N·m) within `tolerances`.
+fn grf_equals_the_mot(storage: Storage, tolerances: [f64; 4]) {
     let dir = tempfile::tempdir().unwrap();
-    let Some((c3d, _, grf)) = walk_c3d(dir.path()) else {
+    let Some((c3d, _, grf)) = walk_c3d(dir.path(), storage) else {
         return;
     };
     let mot = read_storage_file(&grf).unwrap();
@@ -145,11 +171,12 @@ fn c3d_force_platforms_of_the_gait_walk_give_back_its_grf_mot() {
         "{vertical:?} rows with a vertical torque"
     );
     assert!(loaded[0] > 500 && loaded[1] > 500, "{loaded:?} loaded rows");
-    assert!(force_error < 2e-4, "force {force_error} N");
-    assert!(point_error < 1e-6, "centre of pressure {point_error} m");
-    assert!(torque_error < 1e-4, "free torque {torque_error} N·m");
+    let [force, point, torque, moment] = tolerances;
+    assert!(force_error < force, "force {force_error} N");
+    assert!(point_error < point, "centre of pressure {point_error} m");
+    assert!(torque_error < torque, "free torque {torque_error} N·m");
     assert!(
-        moment_error < 1e-3,
+        moment_error < moment,
         "moment about the origin {moment_error} N·m"
     );
 }
@@ -157,7 +184,7 @@ fn c3d_force_platforms_of_the_gait_walk_give_back_its_grf_mot() {
 #[test]
 fn external_loads_read_a_c3d_datafile_as_its_grf_mot() {
     let dir = tempfile::tempdir().unwrap();
-    let Some((_, _, grf)) = walk_c3d(dir.path()) else {
+    let Some((_, _, grf)) = walk_c3d(dir.path(), Storage::Float) else {
         return;
     };
     let Some(xml) = fixture("subject01_walk1_grf.xml") else {
@@ -211,7 +238,7 @@ fn lab_axes_parse_rotations_and_reject_what_is_not_one() {
 #[test]
 fn malformed_c3d_files_are_errors_naming_the_file() {
     let dir = tempfile::tempdir().unwrap();
-    let Some((c3d, _, _)) = walk_c3d(dir.path()) else {
+    let Some((c3d, _, _)) = walk_c3d(dir.path(), Storage::Float) else {
         return;
     };
     let good = std::fs::read(&c3d).unwrap();

@@ -9,7 +9,7 @@ use std::path::Path;
 
 use borelli_core::spatial::Vec3;
 use borelli_io::opensim::{read_storage_file, read_trc_file};
-use c3dio::{AnalogOffset, C3d, ForcePlatform, ForcePlatformType, MarkerPoint};
+use c3dio::{AnalogOffset, C3d, DataFormat, ForcePlatform, ForcePlatformType, MarkerPoint};
 
 /// The surface of both plates, mm in the lab (OpenSim's ground at y = −0.0075 m).
 const SURFACE_MM: f64 = -7.5;
@@ -32,9 +32,24 @@ pub fn to_lab(v: Vec3) -> Vec3 {
     Vec3::new(v.x, -v.z, v.y)
 }
 
+/// How the samples are stored.
+#[derive(Clone, Copy, PartialEq)]
+pub enum Storage {
+    /// 32-bit floats.
+    Float,
+    /// 16-bit integers: markers in counts of 0.1 mm, forces of 0.05 N, moments of 10 N·mm.
+    Integer,
+}
+
 /// Writes the walk to `out` (a `.c3d` path), with the markers `missing` ((frame, marker), 0-based)
 /// given a negative residual, as a camera system marks a lost marker.
-pub fn write_gait_c3d(trc: &Path, grf: &Path, out: &Path, missing: &[(usize, usize)]) {
+pub fn write_gait_c3d(
+    trc: &Path,
+    grf: &Path,
+    out: &Path,
+    missing: &[(usize, usize)],
+    storage: Storage,
+) {
     let markers = read_trc_file(trc).unwrap();
     let loads = read_storage_file(grf).unwrap();
     let mut c3d = C3d::new();
@@ -56,6 +71,9 @@ pub fn write_gait_c3d(trc: &Path, grf: &Path, out: &Path, missing: &[(usize, usi
     points.units = ['m', 'm', ' ', ' '];
     points.frame_rate = markers.rate() as f32;
     points.scale_factor = 0.1;
+    if storage == Storage::Integer {
+        points.format = DataFormat::Integer;
+    }
     points.first_frame = 1;
     points.last_frame = frames as u16;
     for frame in 0..frames {
@@ -83,7 +101,13 @@ pub fn write_gait_c3d(trc: &Path, grf: &Path, out: &Path, missing: &[(usize, usi
         .chain(&["N"; 8])
         .map(|u| u.to_string())
         .collect();
-    analog.scales = vec![1.0; channels];
+    analog.scales = match storage {
+        Storage::Float => vec![1.0; channels],
+        Storage::Integer => [0.05, 0.05, 0.05, 10.0, 10.0, 10.0]
+            .into_iter()
+            .chain([0.05; 8])
+            .collect(),
+    };
     analog.gen_scale = 1.0;
     analog.offset = AnalogOffset::Signed(vec![0; channels]);
     analog.bits = 16;
