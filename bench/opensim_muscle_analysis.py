@@ -44,7 +44,7 @@ SETUP = """<?xml version="1.0" encoding="UTF-8" ?>
                     <in_degrees>true</in_degrees>
                     <muscle_list> all</muscle_list>
                     <moment_arm_coordinate_list> all</moment_arm_coordinate_list>
-                    <compute_moments>false</compute_moments>
+                    <compute_moments>true</compute_moments>
                 </MuscleAnalysis>
             </objects>
         </AnalysisSet>

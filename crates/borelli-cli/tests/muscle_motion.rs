@@ -103,16 +103,10 @@ fn muscle_lengths_along_the_gait2354_walk_change_smoothly() {
     assert!(dir.path().join("muscle_analysis.csv").exists());
 }
 
-#[test]
-fn analyze_setup_writes_opensims_named_tables_with_the_moment_arms_of_motion_flags() {
-    let (Some(model), Some(motion)) = (
-        fixture("subject01_simbody.osim"),
-        fixture("OutputReference/subject01_walk1_ik.mot"),
-    ) else {
-        return;
-    };
-    let dir = tempfile::tempdir().unwrap();
-    let setup = dir.path().join("Setup_Analyze.xml");
+/// An AnalyzeTool setup `walk` in `dir`: three muscles about two coordinates, 0.5 s to 1.5 s,
+/// coordinates filtered at 6 Hz, results in `dir/results`.
+fn write_setup(dir: &Path, model: &Path, motion: &Path, compute_moments: bool) -> PathBuf {
+    let setup = dir.join("Setup_Analyze.xml");
     std::fs::write(
         &setup,
         format!(
@@ -129,7 +123,7 @@ fn analyze_setup_writes_opensims_named_tables_with_the_moment_arms_of_motion_fla
                     <on>true</on>
                     <muscle_list> rect_fem_r vas_int_r bifemlh_r </muscle_list>
                     <moment_arm_coordinate_list> knee_angle_r hip_flexion_r </moment_arm_coordinate_list>
-                    <compute_moments>true</compute_moments>
+                    <compute_moments>{}</compute_moments>
                 </MuscleAnalysis>
             </objects>
         </AnalysisSet>
@@ -139,10 +133,24 @@ fn analyze_setup_writes_opensims_named_tables_with_the_moment_arms_of_motion_fla
 </OpenSimDocument>
 "#,
             model.display(),
+            compute_moments,
             motion.display()
         ),
     )
     .unwrap();
+    setup
+}
+
+#[test]
+fn analyze_setup_writes_opensims_named_tables_with_the_moment_arms_of_motion_flags() {
+    let (Some(model), Some(motion)) = (
+        fixture("subject01_simbody.osim"),
+        fixture("OutputReference/subject01_walk1_ik.mot"),
+    ) else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let setup = write_setup(dir.path(), &model, &motion, true);
     let v = json(&borelli(&[
         "muscle",
         "analyze",
@@ -226,4 +234,34 @@ fn motion_flags_name_what_is_wrong() {
     assert!(common::stderr(&not_osim).contains("needs an OpenSim model (.osim)"));
     let missing = run(&["--motion", "no-such-walk.mot"]);
     assert!(missing.contains("no-such-walk.mot"), "{missing}");
+}
+
+#[test]
+fn analyze_setup_without_compute_moments_writes_no_moment_arms_as_opensim_4() {
+    let (Some(model), Some(motion)) = (
+        fixture("subject01_simbody.osim"),
+        fixture("OutputReference/subject01_walk1_ik.mot"),
+    ) else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let setup = write_setup(dir.path(), &model, &motion, false);
+    json(&borelli(&[
+        "muscle",
+        "analyze",
+        "--setup",
+        setup.to_str().unwrap(),
+        "--format",
+        "json",
+    ]));
+    let results = dir.path().join("results");
+    assert!(results.join("walk_MuscleAnalysis_Length.sto").exists());
+    let moment_tables = std::fs::read_dir(&results)
+        .unwrap()
+        .filter(|e| {
+            let name = e.as_ref().unwrap().file_name();
+            name.to_string_lossy().contains("Moment")
+        })
+        .count();
+    assert_eq!(moment_tables, 0);
 }

@@ -42,8 +42,9 @@ use crate::plot::{render_svg, LinePlot, Series};
 /// writes it, on an .osim MODEL), or the coordinates file of an OpenSim AnalyzeTool --setup with a
 /// MuscleAnalysis. A recorded motion is prepared as OpenSim's tools prepare it (padded, optionally
 /// low-pass filtered, splined for the speeds) and also written as OpenSim's MuscleAnalysis tables:
-/// NAME_MuscleAnalysis_Length.sto, _FiberLength.sto, _TendonLength.sto, _MomentArm_COORD.sto and,
-/// with compute_moments, _Moment_COORD.sto (tendon force × moment arm at --activation).
+/// NAME_MuscleAnalysis_Length.sto, _FiberLength.sto, _TendonLength.sto and (always with --motion,
+/// with compute_moments in a setup) _MomentArm_COORD.sto and _Moment_COORD.sto (tendon force ×
+/// moment arm at --activation).
 #[derive(Debug, Args)]
 #[command(after_help = "Examples:
   borelli muscle analyze notesbook-elbow --trajectory cycloidal:elbow_flexion=0..145:2
@@ -188,6 +189,7 @@ struct OpenSimTables {
     prefix: String,
     /// The coordinates of the MomentArm_ and Moment_ tables.
     coordinates: Vec<CoordinateId>,
+    /// Whether those tables are written (OpenSim 4 writes both or neither).
     compute_moments: bool,
 }
 
@@ -673,8 +675,8 @@ fn fibre_history(
 }
 
 /// OpenSim's MuscleAnalysis tables (OpenSim's `MuscleAnalysis` analysis, its storages `Length`,
-/// `FiberLength`, `TendonLength`, `MomentArm_<coordinate>` and `Moment_<coordinate>`), one column
-/// per muscle. Fibre and tendon lengths come from the equilibrium with the muscle's own curves
+/// `FiberLength`, `TendonLength` and, with compute_moments, `MomentArm_<coordinate>` and
+/// `Moment_<coordinate>`), one column per muscle. Fibre and tendon lengths come from the equilibrium with the muscle's own curves
 /// and tendon at --activation (the tendon length l_MT − l_M cos α; a slack unit's tendon at its
 /// slack length, its fibre NaN); a moment is the tendon force times the moment arm.
 #[allow(clippy::too_many_arguments)]
@@ -759,6 +761,10 @@ fn write_opensim_tables(
         tendon,
         "OpenSim MuscleAnalysis: tendon lengths (m)".into(),
     )?;
+    // OpenSim 4 records moment arms, like moments, only with compute_moments.
+    if !tables.compute_moments {
+        return Ok(());
+    }
     for &c in &tables.coordinates {
         let coordinate = model.coordinate(c);
         let k = coordinate.v_index;
@@ -766,21 +772,19 @@ fn write_opensim_tables(
             .iter()
             .map(|h| h.arms.iter().map(|a| a[k]).collect())
             .collect();
-        if tables.compute_moments {
-            let moments = arms
-                .iter()
-                .zip(&force)
-                .map(|(r, f)| r.iter().zip(f).map(|(r, f)| r * f).collect())
-                .collect();
-            write(
-                &format!("Moment_{}", coordinate.name),
-                moments,
-                format!(
-                    "OpenSim MuscleAnalysis: moments about {} (N·m or N)",
-                    coordinate.name
-                ),
-            )?;
-        }
+        let moments = arms
+            .iter()
+            .zip(&force)
+            .map(|(r, f)| r.iter().zip(f).map(|(r, f)| r * f).collect())
+            .collect();
+        write(
+            &format!("Moment_{}", coordinate.name),
+            moments,
+            format!(
+                "OpenSim MuscleAnalysis: moments about {} (N·m or N)",
+                coordinate.name
+            ),
+        )?;
         write(
             &format!("MomentArm_{}", coordinate.name),
             arms,
