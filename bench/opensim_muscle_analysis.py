@@ -76,6 +76,25 @@ def group(muscle):
     return re.sub(r"\d*_[rl]$", "", muscle)
 
 
+def path_kinds(model):
+    """Muscle group -> the path parts Borelli does not model yet (conditional or moving points,
+    wrap objects), read from the .osim."""
+    import xml.etree.ElementTree as ET
+
+    kinds = {}
+    for muscle in ET.parse(model).getroot().iter():
+        if not muscle.tag.endswith("Muscle") or "name" not in muscle.attrib:
+            continue
+        found = {
+            {"ConditionalPathPoint": "conditional", "MovingPathPoint": "moving",
+             "PathWrap": "wrap"}[e.tag]
+            for e in muscle.iter()
+            if e.tag in ("ConditionalPathPoint", "MovingPathPoint", "PathWrap")
+        }
+        kinds.setdefault(group(muscle.attrib["name"]), set()).update(found)
+    return kinds
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument(
@@ -126,12 +145,14 @@ def main():
                 if worst > g[1]:
                     g[1], g[2] = worst, coordinate
         print("gait2354 walk, 0.5-1.5 s, 6 Hz: Borelli against OpenSim 4.6's MuscleAnalysis")
-        print(f"  {'muscle group':<12} {'length (mm)':>12} {'moment arm (mm)':>16}  about")
+        kinds = path_kinds(model)
+        print(f"  {'muscle group':<12} {'length (mm)':>12} {'moment arm (mm)':>16}  {'about':<16} path")
         for key in sorted(groups, key=lambda k: -max(groups[k][:2])):
             length, arm, coordinate = groups[key]
-            print(f"  {key:<12} {1e3 * length:12.3f} {1e3 * arm:16.3f}  {coordinate}")
-        print(f"largest length difference {1e3 * max(g[0] for g in groups.values()):.3f} mm, "
-              f"largest moment-arm difference {1e3 * max(g[1] for g in groups.values()):.3f} mm")
+            path = ", ".join(sorted(kinds.get(key, ()))) or "fixed points"
+            print(f"  {key:<12} {1e3 * length:12.4f} {1e3 * arm:16.4f}  {coordinate:<16} {path}")
+        print(f"largest length difference {1e3 * max(g[0] for g in groups.values()):.4f} mm, "
+              f"largest moment-arm difference {1e3 * max(g[1] for g in groups.values()):.4f} mm")
 
 
 if __name__ == "__main__":
