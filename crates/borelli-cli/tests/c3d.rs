@@ -82,7 +82,7 @@ fn ik_setup_with_the_walk_as_c3d_gives_the_motion_of_its_trc() {
         }
     }
     // Single-precision marker positions move the solution by far less than IK's accuracy.
-    assert!(worst < 1e-3, "largest difference {worst} (deg or m)");
+    assert!(worst < 1e-4, "largest difference {worst} (deg or m)");
     let rms = |v: &serde_json::Value| v["rms_marker_error_m"].as_f64().unwrap();
     assert!((rms(&c3d_run) - rms(&trc_run)).abs() < 1e-7);
 

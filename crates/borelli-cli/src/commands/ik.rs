@@ -1,6 +1,7 @@
 //! `borelli ik`: inverse pose kinematics: every closed-form branch of a planar 2R/3R chain, or the
 //! numerical (Levenberg–Marquardt) solution for any model (NotesBook §4.2.2); and marker trials
-//! (`.trc`) solved frame by frame as OpenSim's IK tool solves them, from its setup file or flags.
+//! (`.trc` or `.c3d`) solved frame by frame as OpenSim's IK tool solves them, from its setup file
+//! or flags.
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;

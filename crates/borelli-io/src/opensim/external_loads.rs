@@ -21,7 +21,8 @@ pub struct ExternalLoads {
     pub name: String,
     /// The forces, in file order, disabled ones included.
     pub forces: Vec<ExternalForce>,
-    /// `<datafile>`, resolved against the XML file's folder; `None` when absent or empty.
+    /// `<datafile>` (a `.mot`/`.sto`, or a `.c3d` whose force platforms give the columns), resolved
+    /// against the XML file's folder; `None` when absent or empty.
     pub data_file: Option<PathBuf>,
     /// `<external_loads_model_kinematics_file>`, resolved against the XML file's folder, when
     /// given. OpenSim 4 ignores it (it expresses ground points in the body at the current pose

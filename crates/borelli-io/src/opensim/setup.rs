@@ -17,7 +17,7 @@ pub struct IkSetup {
     pub name: String,
     /// `<model_file>`, the `.osim` model.
     pub model_file: Option<PathBuf>,
-    /// `<marker_file>`, the `.trc` marker trajectories.
+    /// `<marker_file>`, the marker trajectories (`.trc`, or `.c3d`).
     pub marker_file: Option<PathBuf>,
     /// `<coordinate_file>`, coordinate values for `from_file` coordinate tasks.
     pub coordinate_file: Option<PathBuf>,
