@@ -53,6 +53,8 @@ fn pose(v: &Value) -> Transform {
 
 struct Comparison {
     muscle: String,
+    /// Worst length error over the poses where OpenSim's path does not touch TRIlonghh, m.
+    worst_length_without_hh: f64,
     worst_length: f64,
     worst_tangent: f64,
     worst_longer: f64,
@@ -80,6 +82,7 @@ fn compare() -> Vec<Comparison> {
         let mut worst_tangent: f64 = 0.0;
         let mut wrapped_poses = 0;
         let mut worst_longer = f64::NEG_INFINITY;
+        let mut worst_length_without_hh: f64 = 0.0;
         for p in data["poses"].as_array().unwrap() {
             let m = &p["muscles"][muscle];
             let points: Vec<Vec3> = m["points"].as_array().unwrap().iter().map(vec3).collect();
@@ -105,6 +108,9 @@ fn compare() -> Vec<Comparison> {
             worst_length = worst_length.max(error);
             worst_longer = worst_longer.max(path.length - expected);
             let theirs = m["path"].as_array().unwrap();
+            if !theirs.iter().any(|v| v["wrap"] == "TRIlonghh") {
+                worst_length_without_hh = worst_length_without_hh.max(error);
+            }
             let tangents: Vec<Vec3> = theirs
                 .iter()
                 .filter(|v| v.get("wrap").is_some())
@@ -132,6 +138,11 @@ fn compare() -> Vec<Comparison> {
                     tangents.len()
                 );
             }
+            if std::env::var("WRAP_DEBUG").is_ok() && ours.len() == tangents.len() {
+                for (a, b) in ours.iter().zip(&tangents) {
+                    eprintln!("    ours {a:?} theirs {b:?} ({:.2e})", (a - b).norm());
+                }
+            }
             if ours.len() == tangents.len() {
                 for (a, b) in ours.iter().zip(&tangents) {
                     worst_tangent = worst_tangent.max((a - b).norm());
@@ -142,6 +153,7 @@ fn compare() -> Vec<Comparison> {
         }
         out.push(Comparison {
             muscle: muscle.clone(),
+            worst_length_without_hh,
             worst_length,
             worst_tangent,
             worst_longer,
@@ -200,4 +212,59 @@ fn arm26_ellipsoid_wrapped_lengths_match_opensim() {
         c.worst_tangent
     );
     assert!(c.worst_length < 5e-6, "{:.2e} m", c.worst_length);
+}
+
+/// TRIlong wraps over TRI, TRIlonghh (ellipsoid, quadrant z) and TRIlongglen (cylinder, quadrant x)
+/// in turn, with repeated passes. Same wraps in every pose as OpenSim, and to 1e-5 m while
+/// TRIlonghh is not touched. Where it is (shoulder 1.5 rad), OpenSim's tangent point from the
+/// TRIlongglen side stops its iteration unconverged (the straight piece meets the surface 9° off
+/// tangent, see `opensim_trilonghh_tangent_point_is_not_tangent`), and its path is 3.6 mm longer
+/// than Borelli's exactly tangent one; never shorter.
+#[test]
+fn arm26_three_wrap_path_matches_opensim() {
+    let c = comparison("TRIlong");
+    assert!(c.wrapped_poses >= 20, "{} wrapped poses", c.wrapped_poses);
+    assert!(
+        c.worst_tangent.is_finite(),
+        "wraps in other poses than OpenSim"
+    );
+    assert!(
+        c.worst_length_without_hh < 1e-5,
+        "{:.2e} m",
+        c.worst_length_without_hh
+    );
+    assert!(c.worst_length < 4e-3, "{:.2e} m", c.worst_length);
+    assert!(
+        c.worst_longer < 1e-12,
+        "longer than OpenSim by {:.2e} m",
+        c.worst_longer
+    );
+}
+
+/// The reason for the gap above, in OpenSim's own output: the piece from TRIlongglen's last
+/// tangent point to TRIlonghh's first is not tangent to the ellipsoid there (cosine to the surface
+/// normal about −0.16), while Borelli's pieces are tangent to 1e-9.
+#[test]
+fn opensim_trilonghh_tangent_point_is_not_tangent() {
+    let text = include_str!("data/arm26_wrap_reference.json");
+    let data: Value = serde_json::from_str(text).unwrap();
+    let semi_axes = vec3(&data["wrap_objects"]["TRIlonghh"]["semi_axes"]);
+    let mut worst: f64 = 0.0;
+    for p in data["poses"].as_array().unwrap() {
+        let path = p["muscles"]["TRIlong"]["path"].as_array().unwrap();
+        let Some(i) = path.iter().position(|v| v["wrap"] == "TRIlonghh") else {
+            continue;
+        };
+        let frame = pose(&p["wrap_poses"]["TRIlonghh"]);
+        let tangent = frame.inverse_transform_point(&vec3(&path[i]["position"]));
+        let before = frame.inverse_transform_point(&vec3(&path[i - 1]["position"]));
+        let normal = tangent
+            .component_div(&semi_axes.component_mul(&semi_axes))
+            .normalize();
+        worst = worst.max(normal.dot(&(before - tangent).normalize()).abs());
+    }
+    assert!(
+        worst > 0.1,
+        "OpenSim's tangent point is tangent after all: cosine {worst}"
+    );
 }
