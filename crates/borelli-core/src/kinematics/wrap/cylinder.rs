@@ -18,7 +18,7 @@
 //! side always wrap. The path then goes round the allowed side: of the two ways round, those whose
 //! arc's middle is on the allowed side, the shorter. A quadrant on Z does not restrict a cylinder.
 
-use super::{positive, Outcome, Wrapping};
+use super::{positive, side, Outcome, Wrapping};
 use crate::model::Quadrant;
 use crate::spatial::Vec3;
 use std::f64::consts::TAU;
@@ -71,12 +71,7 @@ pub(super) fn wrap(radius: f64, length: f64, quadrant: Quadrant, p: &Vec3, s: &V
     };
     let shorter = |a: Way, b: Way| if a.turn <= b.turn { a } else { b };
 
-    let side = match quadrant {
-        Quadrant::Positive(k) if k < 2 => Some((k, 1.0)),
-        Quadrant::Negative(k) if k < 2 => Some((k, -1.0)),
-        _ => None,
-    };
-    let (way, mandatory) = match side {
+    let (way, mandatory) = match side(quadrant).filter(|(k, _)| *k < 2) {
         None => {
             if !crosses {
                 return Outcome::NoWrap;

@@ -29,10 +29,10 @@
 //! OpenSim's `midpoint` (c₁ nearest the chord's middle) and `axial` (always Frans) methods differ
 //! only in step 2; Borelli offers `hybrid`, the one OpenSim models use. Nearest points on the
 //! ellipsoid are the root of `Σ (a_i u_i / (t + a_i²))² = 1` above −min a_i² (Eberly), found by
-//! bracketed Newton steps, at most 100; a point of the surface's symmetry plane whose nearest point
-//! leaves that plane takes the nearer of the two mirror solutions' +side one.
+//! bracketed Newton steps, at most 100; for a point deep inside on a symmetry plane, whose two
+//! nearest points mirror each other across it, the one on the + side.
 
-use super::{positive, Outcome, Wrapping};
+use super::{on_allowed_side, positive, side, Outcome, Wrapping};
 use crate::model::Quadrant;
 use crate::spatial::Vec3;
 
@@ -74,14 +74,8 @@ pub(super) fn wrap(a: &Vec3, quadrant: Quadrant, p: &Vec3, s: &Vec3) -> Outcome 
 
     let (c1, mu, fan_weight) = hybrid_point(a, &d, &r1, &chord);
     let mut c1 = c1;
-    if let Quadrant::Positive(k) | Quadrant::Negative(k) = quadrant {
-        let sign = if matches!(quadrant, Quadrant::Positive(_)) {
-            1.0
-        } else {
-            -1.0
-        };
-        let dsign = if c1[k] >= 0.0 { 1.0 } else { -1.0 };
-        if dsign != sign {
+    if let Some((k, _)) = side(quadrant) {
+        if !on_allowed_side(quadrant, &c1) {
             c1[k] = -c1[k];
             let weight = fan_weight
                 .unwrap_or(1.0 - (mu - MU_BLEND_MIN) / (MU_BLEND_MAX - MU_BLEND_MIN))
@@ -126,7 +120,7 @@ pub(super) fn wrap(a: &Vec3, quadrant: Quadrant, p: &Vec3, s: &Vec3) -> Outcome 
     let ccw_middle = section.point(phi1 + 0.5 * ccw_turn) - centre;
     let in_cone = v1.cross(&ccw_middle).dot(&n) >= 0.0 && ccw_middle.cross(&v2).dot(&n) >= 0.0;
     let mut sense = if in_cone { 1.0 } else { -1.0 };
-    if quadrant != Quadrant::All {
+    if side(quadrant).is_some() {
         let leaves_back = (p - x1).dot(&(sense * section.derivative(phi1))) > 0.0
             || (s - x2).dot(&(-sense * section.derivative(phi2))) > 0.0;
         if leaves_back {
@@ -172,9 +166,13 @@ fn hybrid_point(a: &Vec3, d: &Vec3, r1: &Vec3, chord: &Vec3) -> (Vec3, f64, Opti
         return (frans, mu, None);
     }
     let mut blades = Vec3::zeros();
+    let mut guess = None;
     for i in 1..FAN_SAMPLES - 1 {
         let x = r1 + (i as f64 / FAN_SAMPLES as f64) * chord;
-        let blade = nearest_point(a, &x) - x;
+        // Neighbouring samples have neighbouring roots: start from the last one.
+        let (y, t) = nearest::<3>([a.x, a.y, a.z], [x.x, x.y, x.z], guess);
+        guess = Some(t);
+        let blade = Vec3::new(y[0], y[1], y[2]) - x;
         let norm = blade.norm();
         if norm > 0.0 {
             blades += blade / norm;
@@ -201,7 +199,7 @@ fn hybrid_point(a: &Vec3, d: &Vec3, r1: &Vec3, chord: &Vec3) -> (Vec3, f64, Opti
 
 /// The point of the ellipsoid nearest to `u`.
 pub(super) fn nearest_point(a: &Vec3, u: &Vec3) -> Vec3 {
-    let x = nearest::<3>([a.x, a.y, a.z], [u.x, u.y, u.z]);
+    let (x, _) = nearest::<3>([a.x, a.y, a.z], [u.x, u.y, u.z], None);
     Vec3::new(x[0], x[1], x[2])
 }
 
@@ -209,7 +207,7 @@ pub(super) fn nearest_point(a: &Vec3, u: &Vec3) -> Vec3 {
 /// where it is used, so the section is the ellipse of the other two semi-axes).
 fn nearest_in_plane(a: &Vec3, u: &Vec3, k: usize) -> Vec3 {
     let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-    let x = nearest::<2>([a[i], a[j]], [u[i], u[j]]);
+    let (x, _) = nearest::<2>([a[i], a[j]], [u[i], u[j]], None);
     let mut out = *u;
     out[i] = x[0];
     out[j] = x[1];
@@ -219,8 +217,9 @@ fn nearest_in_plane(a: &Vec3, u: &Vec3, k: usize) -> Vec3 {
 /// Nearest point of the ellipse or ellipsoid `Σ (x_i/a_i)² = 1` to `u`: `x_i = a_i² u_i/(t + a_i²)`
 /// with t the largest root of `F(t) = Σ (a_i u_i/(t + a_i²))² − 1` (Eberly, *Distance from a point
 /// to an ellipse, an ellipsoid, or a hyperellipsoid*, 2013), F decreasing and convex above
-/// −min a_i²: bracketed Newton, at most 100 steps.
-fn nearest<const N: usize>(a: [f64; N], u: [f64; N]) -> [f64; N] {
+/// −min a_i²: bracketed Newton from `guess` (when it lies in the bracket), at most 100 steps.
+/// Returns the point and t.
+fn nearest<const N: usize>(a: [f64; N], u: [f64; N], guess: Option<f64>) -> ([f64; N], f64) {
     let f = |t: f64| -> (f64, f64) {
         let (mut value, mut slope) = (-1.0, 0.0);
         for i in 0..N {
@@ -248,15 +247,20 @@ fn nearest<const N: usize>(a: [f64; N], u: [f64; N]) -> [f64; N] {
         let mut x = [0.0; N];
         let mut rest = 1.0;
         for i in 0..N {
-            if i != m {
-                x[i] = a[i] * a[i] * u[i] / (a[i] * a[i] - a_min * a_min);
+            let gap = a[i] * a[i] - a_min * a_min;
+            if i != m && gap > 0.0 {
+                x[i] = a[i] * a[i] * u[i] / gap;
                 rest -= (x[i] / a[i]) * (x[i] / a[i]);
             }
         }
         x[m] = a_min * rest.max(0.0).sqrt();
-        return x;
+        return (x, lo);
     }
-    let mut t = if f(0.0).0 > 0.0 { 0.5 * hi } else { 0.5 * lo };
+    let mut t = match guess {
+        Some(t) if t > lo && t < hi => t,
+        _ if f(0.0).0 > 0.0 => 0.5 * hi,
+        _ => 0.5 * lo,
+    };
     for _ in 0..100 {
         let (value, slope) = f(t);
         if value > 0.0 {
@@ -278,7 +282,7 @@ fn nearest<const N: usize>(a: [f64; N], u: [f64; N]) -> [f64; N] {
     for i in 0..N {
         x[i] = a[i] * a[i] * u[i] / (t + a[i] * a[i]);
     }
-    x
+    (x, t)
 }
 
 /// The section of the ellipsoid by a plane, an ellipse `x(φ) = o + α cos φ w₁ + β sin φ w₂`.

@@ -90,13 +90,22 @@ pub(crate) fn classify(shape: &WrapShape, quadrant: Quadrant, p: &Vec3, s: &Vec3
     }
 }
 
+/// The axis and sign (+1 or −1) a quadrant restricts, or None for [`Quadrant::All`] (and for an
+/// axis index beyond Z, which restricts nothing).
+pub(crate) fn side(quadrant: Quadrant) -> Option<(usize, f64)> {
+    match quadrant {
+        Quadrant::Positive(k) if k < 3 => Some((k, 1.0)),
+        Quadrant::Negative(k) if k < 3 => Some((k, -1.0)),
+        _ => None,
+    }
+}
+
 /// Whether `x` is on the side of the surface a quadrant allows, with OpenSim's convention that a
 /// coordinate of exactly 0 counts as positive (`DSIGN`). Always true for [`Quadrant::All`].
 pub(crate) fn on_allowed_side(quadrant: Quadrant, x: &Vec3) -> bool {
-    match quadrant {
-        Quadrant::All => true,
-        Quadrant::Positive(axis) => x[axis] >= 0.0,
-        Quadrant::Negative(axis) => x[axis] < 0.0,
+    match side(quadrant) {
+        None => true,
+        Some((k, sign)) => (x[k] >= 0.0) == (sign > 0.0),
     }
 }
 

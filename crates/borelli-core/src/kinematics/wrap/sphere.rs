@@ -9,7 +9,7 @@
 //! (`((t₁ − p) + (t₂ − s))·axis` against the allowed sign), the path goes the long way round,
 //! over the allowed side: arc `r (2π − φ − α_p − α_s)`, OpenSim's far-side wrap.
 
-use super::{in_plane, on_allowed_side, positive, Outcome, Wrapping};
+use super::{in_plane, on_allowed_side, positive, side, Outcome, Wrapping};
 use crate::model::Quadrant;
 use crate::spatial::Vec3;
 use std::f64::consts::TAU;
@@ -33,10 +33,7 @@ pub(super) fn wrap(radius: f64, quadrant: Quadrant, p: &Vec3, s: &Vec3) -> Outco
         // p, the centre and s in a line: every plane through them holds a shortest path; take the
         // one that turns toward the quadrant's axis, or else toward the coordinate axis least
         // aligned with p.
-        let axis = match quadrant {
-            Quadrant::Positive(k) | Quadrant::Negative(k) => k,
-            Quadrant::All => e1.iamin(),
-        };
+        let axis = side(quadrant).map_or(e1.iamin(), |(k, _)| k);
         let mut w = Vec3::zeros();
         w[axis] = 1.0;
         normal = e1.cross(&w);
@@ -59,12 +56,7 @@ pub(super) fn wrap(radius: f64, quadrant: Quadrant, p: &Vec3, s: &Vec3) -> Outco
         last_tangent: t2,
         arc_length: r * near.2.max(0.0),
     };
-    let axis = match quadrant {
-        Quadrant::All => None,
-        Quadrant::Positive(k) => Some((k, 1.0)),
-        Quadrant::Negative(k) => Some((k, -1.0)),
-    };
-    if let Some((k, sign)) = axis {
+    if let Some((k, sign)) = side(quadrant) {
         let one_forbidden = !on_allowed_side(quadrant, p) || !on_allowed_side(quadrant, s);
         if one_forbidden && sign * ((t1 - p) + (t2 - s))[k] < 0.0 {
             wrapping = Wrapping {

@@ -389,3 +389,75 @@ fn path_with_two_wraps_sees_the_first_wraps_tangent_points() {
     assert!(out.length > 0.4);
     assert!(out.arc_length(0) > 0.0 && out.arc_length(1) > 0.0);
 }
+
+mod random {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn point() -> impl Strategy<Value = Vec3> {
+        (-0.1..0.1f64, -0.1..0.1f64, -0.1..0.1f64).prop_map(|(x, y, z)| Vec3::new(x, y, z))
+    }
+
+    fn quadrant() -> impl Strategy<Value = Quadrant> {
+        prop_oneof![
+            Just(Quadrant::All),
+            (0..3usize).prop_map(Quadrant::Positive),
+            (0..3usize).prop_map(Quadrant::Negative),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(512))]
+
+        /// Any wrap of any segment over any shape, with any quadrant: tangent points on the
+        /// surface, straight pieces tangent to it and outside it, never shorter than the chord.
+        #[test]
+        fn every_wrap_is_tangent_outside_and_no_shorter_than_the_chord(
+            p in point(), s in point(), q in quadrant(), k in 0..3usize,
+        ) {
+            let shapes = [sphere(0.03), cylinder(0.03, 0.12), ellipsoid(0.045, 0.025, 0.03)];
+            let shape = shapes[k];
+            if let Some(w) = wrap_segment(&shape, q, &p, &s) {
+                prop_assert!(w.arc_length.is_finite());
+                check_wrapping(&shape, &p, &s, &w);
+            }
+        }
+
+        /// A segment threading a torus in a meridian plane (one holding the torus axis), turned
+        /// about the axis: exact over the tube, and the ring's own circle when it wraps.
+        #[test]
+        fn torus_threads_in_meridian_planes(
+            x1 in 0.0..0.08f64, z1 in 0.01..0.1f64, x2 in 0.0..0.08f64, z2 in -0.1..-0.01f64,
+            turn in -PI..PI,
+        ) {
+            let torus = WrapShape::Torus { inner_radius: 0.015, outer_radius: 0.04 };
+            let r = rotation_about(&Vec3::z(), turn);
+            let (p, s) = (r * Vec3::new(x1, 0.0, z1), r * Vec3::new(x2, 0.0, z2));
+            if let Some(w) = wrap_segment(&torus, Quadrant::All, &p, &s) {
+                check_wrapping(&torus, &p, &s, &w);
+                let centre = r * Vec3::new(0.04, 0.0, 0.0);
+                let (pc, sc) = (p - centre, s - centre);
+                let expected =
+                    0.015 * (angle(&pc, &sc) - (0.015 / pc.norm()).acos() - (0.015 / sc.norm()).acos());
+                prop_assert!((w.arc_length - expected).abs() < 1e-12);
+            }
+        }
+
+        /// Without a quadrant a segment that misses the surface is never wrapped, and a segment
+        /// through a sphere or an ellipsoid always is (both ends outside).
+        #[test]
+        fn wraps_exactly_the_segments_through_the_surface(p in point(), s in point(), k in 0..2usize) {
+            let shape = [sphere(0.03), ellipsoid(0.045, 0.025, 0.03)][k];
+            prop_assume!(depth(&shape, &p) < 0.0 && depth(&shape, &s) < 0.0);
+            let through = (1..200).any(|i| depth(&shape, &(p + (i as f64 / 200.0) * (s - p))) > 1e-9);
+            let wrapped = wrap_segment(&shape, Quadrant::All, &p, &s).is_some();
+            if through {
+                prop_assert!(wrapped || (p.normalize().dot(&s.normalize()) - 1.0).abs() < 1e-4);
+            }
+            let missed = (0..=200).all(|i| depth(&shape, &(p + (i as f64 / 200.0) * (s - p))) < -1e-9);
+            if missed {
+                prop_assert!(!wrapped);
+            }
+        }
+    }
+}

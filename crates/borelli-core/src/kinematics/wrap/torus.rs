@@ -12,8 +12,9 @@
 //! one plane (the arc is then in a meridian plane, on the torus); otherwise the tangent points lie
 //! on the contact ball, off the torus by second order in the path's slant to the meridian.
 //!
-//! A wrap happens when the straight segment passes through the tube (comes within r of the centre
-//! circle); an end point inside the tube gives no wrap. The quadrant is not used.
+//! A wrap happens when the straight segment threads the ring (its ends on opposite sides of the
+//! torus plane, crossing it inside the centre circle) and passes through the tube (comes within r
+//! of the centre circle); an end point inside the tube gives no wrap. The quadrant is not used.
 
 use super::{positive, sphere, Outcome, Wrapping};
 use crate::model::Quadrant;
@@ -36,6 +37,13 @@ pub(super) fn wrap(
     let distance = |x: &Vec3| (x.xy().norm() - big_r).hypot(x.z);
     if distance(p) < r || distance(s) < r {
         return Outcome::Inside;
+    }
+    if p.z * s.z >= 0.0 {
+        return Outcome::NoWrap;
+    }
+    let crossing = p + (p.z / (p.z - s.z)) * (s - p);
+    if crossing.xy().norm() >= big_r {
+        return Outcome::NoWrap;
     }
     // Nearest approach of the segment to the centre circle: the best of evenly spaced samples,
     // refined by golden-section search on its neighbourhood.
