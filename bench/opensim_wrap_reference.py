@@ -34,6 +34,7 @@ VENV = Path(
 )
 SHOULDER = [-0.5, 0.0, 0.5, 1.0, 1.5]
 ELBOW = [0.0, 0.4, 0.8, 1.2, 1.6, 2.0, 2.26]
+SPHERES = [("TRIlat", "TRIsphere", "all"), ("TRImed", "TRIsphere_x", "x")]
 
 
 def ensure_venv():
@@ -98,27 +99,14 @@ def shape_of(osim, wo):
     return out
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--fixtures", default=REPO.parent.parent / "shared" / "fixtures" / "opensim",
-                        type=Path)
-    parser.add_argument("--output", type=Path,
-                        default=REPO / "crates/borelli-core/tests/data/arm26_wrap_reference.json")
-    args = parser.parse_args()
-    if not (args.fixtures / "arm26" / "arm26.osim").exists():
-        args.fixtures = Path("/work/shared/fixtures/opensim")
-    ensure_venv()
-    import opensim as osim
-
-    osim.Logger.setLevelString("error")
-    model = osim.Model(str(args.fixtures / "arm26" / "arm26.osim"))
+def record(osim, model, only=None):
+    """Wrap objects, wrapped muscles and, per pose, inputs and OpenSim's paths (see the docstring)."""
     state = model.initSystem()
-
     muscles, objects = {}, {}
     for i in range(model.getMuscles().getSize()):
         muscle = model.getMuscles().get(i)
         wraps = muscle.getGeometryPath().getWrapSet()
-        if wraps.getSize() == 0:
+        if wraps.getSize() == 0 or (only is not None and muscle.getName() not in only):
             continue
         entries = []
         for k in range(wraps.getSize()):
@@ -162,18 +150,56 @@ def main():
                 pose["muscles"][name] = {"points": fixed, "length": gp.getLength(state),
                                          "path": path}
             poses.append(pose)
+    return {"wrap_objects": objects, "muscles": muscles, "poses": poses}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--fixtures", default=REPO.parent.parent / "shared" / "fixtures" / "opensim",
+                        type=Path)
+    parser.add_argument("--output", type=Path,
+                        default=REPO / "crates/borelli-core/tests/data/arm26_wrap_reference.json")
+    args = parser.parse_args()
+    if not (args.fixtures / "arm26" / "arm26.osim").exists():
+        args.fixtures = Path("/work/shared/fixtures/opensim")
+    ensure_venv()
+    import opensim as osim
+
+    osim.Logger.setLevelString("error")
+    model = osim.Model(str(args.fixtures / "arm26" / "arm26.osim"))
+    arm26 = record(osim, model)
+
+    # The same arm with TRIlat and TRImed wrapping over spheres in place of the TRI cylinder
+    # (arm26 itself has none): one unrestricted, one restricted to the surface's +x side.
+    variant = osim.Model(str(args.fixtures / "arm26" / "arm26.osim"))
+    humerus = variant.getBodySet().get("r_humerus")
+    for muscle, name, quadrant in SPHERES:
+        sphere = osim.WrapSphere()
+        sphere.setName(name)
+        sphere.set_radius(0.018)
+        sphere.set_translation(osim.Vec3(0.0028, -0.2919, -0.0069))
+        sphere.set_quadrant(quadrant)
+        humerus.addWrapObject(sphere)
+        path = variant.getMuscles().get(muscle).updGeometryPath()
+        path.updWrapSet().clearAndDestroy()
+        path.addPathWrap(sphere)
+    variant.finalizeConnections()
+    spheres = record(osim, variant, [m for m, _, _ in SPHERES])
 
     out = {
         "source": "OpenSim arm26 (Holzbaur et al. 2005), CC BY 3.0; paths computed by OpenSim "
                   + osim.__version__ + " with bench/opensim_wrap_reference.py",
         "units": "m; rotations are row-major matrices of the wrap surface frame in ground",
-        "wrap_objects": objects,
-        "muscles": muscles,
-        "poses": poses,
+        **arm26,
+        "sphere_variant": {
+            "description": "arm26 with TRIlat and TRImed wrapping over an 18 mm WrapSphere on "
+                           "r_humerus at the TRI cylinder's origin instead of TRI",
+            **spheres,
+        },
     }
     args.output.parent.mkdir(parents=True, exist_ok=True)
     args.output.write_text(json.dumps(out, separators=(",", ":")) + "\n")
-    print(f"wrote {args.output} ({len(poses)} poses, {len(muscles)} muscles)", file=sys.stderr)
+    print(f"wrote {args.output} ({len(arm26['poses'])} poses)", file=sys.stderr)
 
 
 if __name__ == "__main__":

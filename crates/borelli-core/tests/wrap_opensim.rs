@@ -61,9 +61,13 @@ struct Comparison {
     wrapped_poses: usize,
 }
 
-fn compare() -> Vec<Comparison> {
-    let text = include_str!("data/arm26_wrap_reference.json");
-    let data: Value = serde_json::from_str(text).unwrap();
+fn reference() -> Value {
+    serde_json::from_str(include_str!("data/arm26_wrap_reference.json")).unwrap()
+}
+
+/// Every wrapped muscle of one model in the reference file (`data` is the file or its
+/// `sphere_variant`).
+fn compare(data: &Value) -> Vec<Comparison> {
     let objects = data["wrap_objects"].as_object().unwrap();
     let shapes: Vec<(String, WrapShape, Quadrant)> = objects
         .iter()
@@ -164,7 +168,11 @@ fn compare() -> Vec<Comparison> {
 }
 
 fn comparison(muscle: &str) -> Comparison {
-    let all = compare();
+    comparison_in(&reference(), muscle)
+}
+
+fn comparison_in(data: &Value, muscle: &str) -> Comparison {
+    let all = compare(data);
     for c in &all {
         eprintln!(
             "{}: worst length error {:.2e} m, worst tangent point {:.2e} m, {} wrapped poses, \
@@ -173,6 +181,27 @@ fn comparison(muscle: &str) -> Comparison {
         );
     }
     all.into_iter().find(|c| c.muscle == muscle).unwrap()
+}
+
+/// arm26 with TRIlat and TRImed over an 18 mm sphere in place of TRI (unrestricted, and restricted
+/// to its +x side): OpenSim's great circles are exact too, and the two agree to rounding.
+#[test]
+fn arm26_sphere_variant_lengths_match_opensim() {
+    let data = reference();
+    for muscle in ["TRIlat", "TRImed"] {
+        let c = comparison_in(&data["sphere_variant"], muscle);
+        assert!(
+            c.wrapped_poses >= 20,
+            "{muscle}: {} wrapped poses",
+            c.wrapped_poses
+        );
+        assert!(
+            c.worst_tangent < 1e-9,
+            "{muscle}: tangent points {:.2e} m apart",
+            c.worst_tangent
+        );
+        assert!(c.worst_length < 1e-9, "{muscle}: {:.2e} m", c.worst_length);
+    }
 }
 
 /// TRIlat, TRImed and BRA wrap over the TRI cylinder only. Borelli's helices are exactly tangent;
@@ -246,8 +275,7 @@ fn arm26_three_wrap_path_matches_opensim() {
 /// normal about −0.16), while Borelli's pieces are tangent to 1e-9.
 #[test]
 fn opensim_trilonghh_tangent_point_is_not_tangent() {
-    let text = include_str!("data/arm26_wrap_reference.json");
-    let data: Value = serde_json::from_str(text).unwrap();
+    let data = reference();
     let semi_axes = vec3(&data["wrap_objects"]["TRIlonghh"]["semi_axes"]);
     let mut worst: f64 = 0.0;
     for p in data["poses"].as_array().unwrap() {

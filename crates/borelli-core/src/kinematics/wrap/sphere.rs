@@ -5,9 +5,12 @@
 //!
 //! A wrap happens when the straight segment passes through the sphere (both of its intersections
 //! with the sphere lie strictly between p and s). With a quadrant, when an end point is on the
-//! forbidden side and the short arc's tangent points lie, taken together, toward the forbidden side
-//! (`((t₁ − p) + (t₂ − s))·axis` against the allowed sign), the path goes the long way round,
-//! over the allowed side: arc `r (2π − φ − α_p − α_s)`, OpenSim's far-side wrap.
+//! forbidden side, OpenSim's rule picks the side: each end takes, of its two tangent points, the
+//! one facing away from the ends (larger dot product with −(p + s)); if together they pull the
+//! path toward the forbidden side (`((t₁ − p) + (t₂ − s))·axis` against the allowed sign) both
+//! take their other tangent point. The arc is the great-circle arc between them, the long way
+//! round when the tangent points lie behind the pull (`(t₁ + t₂)·((t₁ − p) + (t₂ − s)) < 0`,
+//! OpenSim's far-side wrap).
 
 use super::{in_plane, on_allowed_side, positive, side, Outcome, Wrapping};
 use crate::model::Quadrant;
@@ -57,12 +60,24 @@ pub(super) fn wrap(radius: f64, quadrant: Quadrant, p: &Vec3, s: &Vec3) -> Outco
         arc_length: r * near.2.max(0.0),
     };
     if let Some((k, sign)) = side(quadrant) {
-        let one_forbidden = !on_allowed_side(quadrant, p) || !on_allowed_side(quadrant, s);
-        if one_forbidden && sign * ((t1 - p) + (t2 - s))[k] < 0.0 {
+        if !on_allowed_side(quadrant, p) || !on_allowed_side(quadrant, s) {
+            // Each end's tangent point facing away from the ends (OpenSim's choice), both swapped
+            // for the others when they would pull the path toward the forbidden side.
+            let near_p = [t1, in_plane(&e1, &e2, r, -alpha_p)];
+            let near_s = [t2, in_plane(&e1, &e2, r, phi + alpha_s)];
+            let away = -(p + s);
+            let mut i = usize::from(near_p[1].dot(&away) >= near_p[0].dot(&away));
+            let mut j = usize::from(near_s[1].dot(&away) >= near_s[0].dot(&away));
+            if sign * ((near_p[i] - p) + (near_s[j] - s))[k] < 0.0 {
+                (i, j) = (1 - i, 1 - j);
+            }
+            let (a, b) = (near_p[i], near_s[j]);
+            let between = (a.dot(&b) / (r * r)).clamp(-1.0, 1.0).acos();
+            let far_side = (a + b).dot(&((a - p) + (b - s))) < 0.0;
             wrapping = Wrapping {
-                first_tangent: in_plane(&e1, &e2, r, -alpha_p),
-                last_tangent: in_plane(&e1, &e2, r, phi + alpha_s),
-                arc_length: r * (TAU - phi - alpha_p - alpha_s),
+                first_tangent: a,
+                last_tangent: b,
+                arc_length: r * if far_side { TAU - between } else { between },
             };
         }
     }
