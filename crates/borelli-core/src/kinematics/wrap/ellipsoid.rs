@@ -118,7 +118,12 @@ pub(super) fn wrap(a: &Vec3, quadrant: Quadrant, p: &Vec3, s: &Vec3) -> Outcome 
     let n = v1.cross(&v2);
     let ccw_turn = (phi2 - phi1).rem_euclid(std::f64::consts::TAU);
     let ccw_middle = section.point(phi1 + 0.5 * ccw_turn) - centre;
-    let in_cone = v1.cross(&ccw_middle).dot(&n) >= 0.0 && ccw_middle.cross(&v2).dot(&n) >= 0.0;
+    let in_cone = if n.norm() <= 1e-12 * v1.norm() * v2.norm() {
+        // Tangent points in one direction from there (coincident): the shorter way.
+        ccw_turn <= std::f64::consts::PI
+    } else {
+        v1.cross(&ccw_middle).dot(&n) >= 0.0 && ccw_middle.cross(&v2).dot(&n) >= 0.0
+    };
     let mut sense = if in_cone { 1.0 } else { -1.0 };
     if side(quadrant).is_some() {
         let leaves_back = (p - x1).dot(&(sense * section.derivative(phi1))) > 0.0

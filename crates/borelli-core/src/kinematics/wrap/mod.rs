@@ -7,10 +7,10 @@
 //! - [`wrap_segment`] wraps one straight segment `p → s` over one surface, in the surface frame:
 //!   a wrap happens when the straight segment would pass through the surface (and the
 //!   [`Quadrant`] allows it); the result is the two tangent points and the length over the surface
-//!   between them. The shapes follow OpenSim's conventions:
-//!   [sphere](sphere) (great circle), [cylinder](cylinder) (helix, straight on the unrolled
-//!   cylinder, finite length), [ellipsoid](ellipsoid) (OpenSim's `hybrid` wrapping plane) and
-//!   [torus](torus) (through the hole, over the tube).
+//!   between them. The shapes follow OpenSim's conventions, each in its own file with the
+//!   equations: `sphere.rs` (great circle), `cylinder.rs` (helix, straight on the unrolled
+//!   cylinder, finite length), `ellipsoid.rs` (OpenSim's `hybrid` wrapping plane, the section arc)
+//!   and `torus.rs` (threading the ring, over the tube).
 //! - [`wrap_path`] applies several surfaces in order to a polyline of path points in ground, as
 //!   OpenSim's `GeometryPath::applyWrapObjects` does.
 //!
@@ -25,7 +25,8 @@ mod torus;
 use crate::model::{Quadrant, WrapShape};
 use crate::spatial::{Transform, Vec3};
 
-/// The shortest path from p to s over one surface, all in the surface frame.
+/// The shortest path from p to s over one surface, all in the surface frame (over an ellipsoid,
+/// the shortest path within OpenSim's wrapping plane).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Wrapping {
     /// Where the straight piece from `p` touches the surface (tangent point), m.
@@ -67,9 +68,19 @@ impl Outcome {
 /// Wraps the straight segment p→s over the surface if the straight line would pass through it
 /// (and the quadrant allows); None when the straight segment is the path.
 ///
-/// `p`, `s`: the segment's ends in the surface frame, m. Ellipsoids use OpenSim's `hybrid` method
-/// (see [`ellipsoid`]). Never returns NaN: degenerate input (a zero-size surface, an end point on
-/// the surface's axis of symmetry) gives `None` or the best path found.
+/// `p`, `s`: the segment's ends in the surface frame, m. Each shape's rules (which segments wrap,
+/// which way round a quadrant sends them) are in its file's doc; ellipsoids use OpenSim's `hybrid`
+/// method. Never returns NaN: non-finite input, a surface of zero or negative size, or a
+/// degenerate configuration gives `None` (or, for iterations, the best path found).
+///
+/// ```
+/// use borelli_core::kinematics::wrap::wrap_segment;
+/// use borelli_core::model::{Quadrant, WrapShape};
+/// use borelli_core::spatial::Vec3;
+/// let (p, s) = (Vec3::new(-0.1, 0.01, 0.0), Vec3::new(0.1, 0.01, 0.0));
+/// let w = wrap_segment(&WrapShape::Sphere { radius: 0.02 }, Quadrant::All, &p, &s).unwrap();
+/// assert!(w.path_length(&p, &s) > (s - p).norm());
+/// ```
 pub fn wrap_segment(shape: &WrapShape, quadrant: Quadrant, p: &Vec3, s: &Vec3) -> Option<Wrapping> {
     classify(shape, quadrant, p, s).wrapping()
 }
