@@ -14,6 +14,10 @@ shoulder elevation and elbow flexion poses and, for every muscle whose path has 
 - OpenSim's path length (`GeometryPath::getLength`, m) and current path (`getCurrentPath`: the path
   points and wrap tangent points in ground, each wrap point named by its wrap object).
 
+The same is recorded for two variants of arm26 made in memory, since arm26 has no sphere or
+torus: `sphere_variant` (TRIlat and TRImed over a WrapSphere, unrestricted and +x only, in place of
+the TRI cylinder) and `torus_variant` (TRIlat threading a WrapTorus).
+
 Writes JSON (default crates/borelli-core/tests/data/arm26_wrap_reference.json), read by
 crates/borelli-core/tests/wrap_opensim.rs. The model is OpenSim arm26 (Holzbaur et al. 2005),
 CC BY 3.0; the file says so.
@@ -34,7 +38,10 @@ VENV = Path(
 )
 SHOULDER = [-0.5, 0.0, 0.5, 1.0, 1.5]
 ELBOW = [0.0, 0.4, 0.8, 1.2, 1.6, 2.0, 2.26]
-SPHERES = [("TRIlat", "TRIsphere", "all"), ("TRImed", "TRIsphere_x", "x")]
+# Body-fixed XYZ rotation (rad) and translation (m) of the torus in r_humerus: Z along TRIlat's
+# segment from its 4th to its 5th point at 1 rad of elbow flexion, the segment 15 mm off the axis.
+TORUS_ROTATION = [1.5767037492204103, 0.08009483766728365, 3.1411199998193218]
+TORUS_TRANSLATION = [-0.03152550986113156, -0.2794394273171415, -0.012143028606766686]
 
 
 def ensure_venv():
@@ -92,6 +99,10 @@ def shape_of(osim, wo):
     elif kind == "WrapEllipsoid":
         e = osim.WrapEllipsoid.safeDownCast(wo)
         out.update(shape="ellipsoid", semi_axes=vec(e.get_dimensions()))
+    elif kind == "WrapTorus":
+        t = osim.WrapTorus.safeDownCast(wo)
+        out.update(shape="torus", inner_radius=t.get_inner_radius(),
+                   outer_radius=t.get_outer_radius())
     elif kind == "WrapSphere":
         out.update(shape="sphere", radius=osim.WrapSphere.safeDownCast(wo).get_radius())
     else:
@@ -153,6 +164,20 @@ def record(osim, model, only=None):
     return {"wrap_objects": objects, "muscles": muscles, "poses": poses}
 
 
+def variant(osim, fixtures, wraps):
+    """arm26 with each (muscle, wrap object) pair's muscle wrapping over that object alone, the
+    object fixed on r_humerus; recorded for those muscles."""
+    model = osim.Model(str(fixtures / "arm26" / "arm26.osim"))
+    humerus = model.getBodySet().get("r_humerus")
+    for muscle, wrap in wraps:
+        humerus.addWrapObject(wrap)
+        path = model.getMuscles().get(muscle).updGeometryPath()
+        path.updWrapSet().clearAndDestroy()
+        path.addPathWrap(wrap)
+    model.finalizeConnections()
+    return record(osim, model, [m for m, _ in wraps])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--fixtures", default=REPO.parent.parent / "shared" / "fixtures" / "opensim",
@@ -171,20 +196,26 @@ def main():
 
     # The same arm with TRIlat and TRImed wrapping over spheres in place of the TRI cylinder
     # (arm26 itself has none): one unrestricted, one restricted to the surface's +x side.
-    variant = osim.Model(str(args.fixtures / "arm26" / "arm26.osim"))
-    humerus = variant.getBodySet().get("r_humerus")
-    for muscle, name, quadrant in SPHERES:
+    def sphere(name, quadrant):
         sphere = osim.WrapSphere()
         sphere.setName(name)
         sphere.set_radius(0.018)
         sphere.set_translation(osim.Vec3(0.0028, -0.2919, -0.0069))
         sphere.set_quadrant(quadrant)
-        humerus.addWrapObject(sphere)
-        path = variant.getMuscles().get(muscle).updGeometryPath()
-        path.updWrapSet().clearAndDestroy()
-        path.addPathWrap(sphere)
-    variant.finalizeConnections()
-    spheres = record(osim, variant, [m for m, _, _ in SPHERES])
+        return sphere
+
+    spheres = variant(osim, args.fixtures, [("TRIlat", sphere("TRIsphere", "all")),
+                                            ("TRImed", sphere("TRIsphere_x", "x"))])
+
+    # And with TRIlat threading a torus (tube 8 mm, centre circle 20 mm) on r_humerus whose axis
+    # runs along its last segment at 1 rad of elbow flexion, 15 mm off that segment.
+    torus = osim.WrapTorus()
+    torus.setName("TRItorus")
+    torus.set_inner_radius(0.008)
+    torus.set_outer_radius(0.02)
+    torus.set_xyz_body_rotation(osim.Vec3(*TORUS_ROTATION))
+    torus.set_translation(osim.Vec3(*TORUS_TRANSLATION))
+    tori = variant(osim, args.fixtures, [("TRIlat", torus)])
 
     out = {
         "source": "OpenSim arm26 (Holzbaur et al. 2005), CC BY 3.0; paths computed by OpenSim "
@@ -195,6 +226,11 @@ def main():
             "description": "arm26 with TRIlat and TRImed wrapping over an 18 mm WrapSphere on "
                            "r_humerus at the TRI cylinder's origin instead of TRI",
             **spheres,
+        },
+        "torus_variant": {
+            "description": "arm26 with TRIlat threading a WrapTorus (inner_radius 8 mm, "
+                           "outer_radius 20 mm) on r_humerus instead of wrapping over TRI",
+            **tori,
         },
     }
     args.output.parent.mkdir(parents=True, exist_ok=True)

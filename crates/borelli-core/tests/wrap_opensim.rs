@@ -38,6 +38,10 @@ fn shape(v: &Value) -> WrapShape {
         "sphere" => WrapShape::Sphere {
             radius: v["radius"].as_f64().unwrap(),
         },
+        "torus" => WrapShape::Torus {
+            inner_radius: v["inner_radius"].as_f64().unwrap(),
+            outer_radius: v["outer_radius"].as_f64().unwrap(),
+        },
         other => panic!("unknown shape {other}"),
     }
 }
@@ -59,6 +63,9 @@ struct Comparison {
     worst_tangent: f64,
     worst_longer: f64,
     wrapped_poses: usize,
+    /// Per pose: elbow angle (rad), Borelli's and OpenSim's lengths (m), and how many tangent
+    /// points each has.
+    per_pose: Vec<(f64, f64, f64, usize, usize)>,
 }
 
 fn reference() -> Value {
@@ -87,6 +94,7 @@ fn compare(data: &Value) -> Vec<Comparison> {
         let mut wrapped_poses = 0;
         let mut worst_longer = f64::NEG_INFINITY;
         let mut worst_length_without_hh: f64 = 0.0;
+        let mut per_pose = Vec::new();
         for p in data["poses"].as_array().unwrap() {
             let m = &p["muscles"][muscle];
             let points: Vec<Vec3> = m["points"].as_array().unwrap().iter().map(vec3).collect();
@@ -131,6 +139,13 @@ fn compare(data: &Value) -> Vec<Comparison> {
             if !tangents.is_empty() {
                 wrapped_poses += 1;
             }
+            per_pose.push((
+                p["r_elbow_flex"].as_f64().unwrap(),
+                path.length,
+                expected,
+                ours.len(),
+                tangents.len(),
+            ));
             if std::env::var("WRAP_DEBUG").is_ok() {
                 eprintln!(
                     "{muscle} {} {}: ours {:.9} theirs {expected:.9} ({:+.2e}); tangents {} vs {}",
@@ -162,6 +177,7 @@ fn compare(data: &Value) -> Vec<Comparison> {
             worst_tangent,
             worst_longer,
             wrapped_poses,
+            per_pose,
         });
     }
     out
@@ -202,6 +218,30 @@ fn arm26_sphere_variant_lengths_match_opensim() {
         );
         assert!(c.worst_length < 1e-9, "{muscle}: {:.2e} m", c.worst_length);
     }
+}
+
+/// arm26 with TRIlat threading a torus (8 mm tube, 20 mm centre circle) in place of TRI: where
+/// both wrap (elbow 0.4 to 2.0 rad) the lengths agree to 1e-7 m. At 2.26 rad the last segment
+/// crosses the torus plane 0.6 mm outside the centre circle: OpenSim still wraps it over the inner
+/// side, Borelli counts it as not threading the ring.
+#[test]
+fn arm26_torus_variant_lengths_match_opensim() {
+    let c = comparison_in(&reference()["torus_variant"], "TRIlat");
+    let mut both = 0;
+    for &(elbow, ours, theirs, n_ours, n_theirs) in &c.per_pose {
+        if elbow < 2.2 {
+            assert_eq!(n_ours, n_theirs, "elbow {elbow}: wraps differ");
+            assert!(
+                (ours - theirs).abs() < 1e-7,
+                "elbow {elbow}: {:.2e} m",
+                ours - theirs
+            );
+            both += usize::from(n_ours > 0);
+        } else {
+            assert_eq!((n_ours, n_theirs), (0, 2), "elbow {elbow}");
+        }
+    }
+    assert!(both >= 25, "{both} poses wrapped by both");
 }
 
 /// TRIlat, TRImed and BRA wrap over the TRI cylinder only. Borelli's helices are exactly tangent;

@@ -3,14 +3,15 @@
 //! through (OpenSim's `WrapTorus`, which wraps over a cylinder laid along the centre circle's
 //! tangent at the contact).
 //!
-//! The tube is the union of the balls of radius r centred on its centre circle, and the ball at the
-//! contact touches the torus along the whole cross-section there. Borelli wraps the segment over
-//! that ball ([`sphere`](super::sphere)'s great circle) and moves the ball along the centre circle
-//! until it sits under the arc's middle (fixed-point iteration on the contact's azimuth, at most
-//! 32 steps, ending when the contact moves less than 10⁻¹² m; when it does not converge, the last
-//! path is returned). The result is the exact shortest path when p, s and the torus axis lie in
-//! one plane (the arc is then in a meridian plane, on the torus); otherwise the tangent points lie
-//! on the contact ball, off the torus by second order in the path's slant to the meridian.
+//! The tube is the union of the balls of radius r centred on its centre circle, and the ball at
+//! azimuth ψ touches the torus along the whole cross-section there. The torus holds every such
+//! ball, so the shortest path over it is at least as long as the shortest path over any one of
+//! them: Borelli wraps the segment over the ball (the great circle of `sphere.rs`) whose
+//! path is longest, found by golden-section search on ψ within ±0.5 rad of the segment's nearest
+//! approach to the centre circle (60 steps; the best ball found is returned). This is the exact
+//! shortest path when p, s and the torus axis lie in one plane (the arc is then in a meridian
+//! plane, on the torus); otherwise the tangent points lie on the chosen ball, inside the torus by
+//! second order in the path's slant to the meridian plane.
 //!
 //! A wrap happens when the straight segment threads the ring (its ends on opposite sides of the
 //! torus plane, crossing it inside the centre circle) and passes through the tube (comes within r
@@ -20,8 +21,10 @@ use super::{positive, sphere, Outcome, Wrapping};
 use crate::model::Quadrant;
 use crate::spatial::Vec3;
 
-const MAX_STEPS: usize = 32;
 const SAMPLES: usize = 64;
+/// Half-width of the azimuth search about the nearest approach, rad, and its golden-section steps.
+const SEARCH: f64 = 0.5;
+const STEPS: usize = 60;
 
 pub(super) fn wrap(
     tube: f64,
@@ -67,50 +70,31 @@ pub(super) fn wrap(
     if distance(&nearest) >= r {
         return Outcome::NoWrap;
     }
-    let centre_at = |x: &Vec3| {
-        let xy = x.xy();
-        let n = xy.norm();
-        if n > 0.0 {
-            Vec3::new(big_r * xy.x / n, big_r * xy.y / n, 0.0)
-        } else {
-            Vec3::new(big_r, 0.0, 0.0)
-        }
-    };
-    let mut centre = centre_at(&nearest);
-    let mut best: Option<Wrapping> = None;
-    for _ in 0..MAX_STEPS {
-        let Some(w) = sphere::wrap(r, Quadrant::All, &(p - centre), &(s - centre)).wrapping()
-        else {
-            break;
-        };
-        let placed = Wrapping {
+    // The ball at azimuth ψ on the centre circle, and the path over it (None: it is missed).
+    let ball = |psi: f64| -> Option<Wrapping> {
+        let centre = Vec3::new(big_r * psi.cos(), big_r * psi.sin(), 0.0);
+        let w = sphere::wrap(r, Quadrant::All, &(p - centre), &(s - centre)).wrapping()?;
+        Some(Wrapping {
             first_tangent: w.first_tangent + centre,
             last_tangent: w.last_tangent + centre,
             arc_length: w.arc_length,
-        };
-        best = Some(placed);
-        let middle = arc_middle(&placed, &centre, r);
-        let next = centre_at(&middle);
-        let moved = (next - centre).norm();
-        centre = next;
-        if moved < 1e-12 {
-            break;
+        })
+    };
+    let length = |psi: f64| ball(psi).map_or((s - p).norm(), |w| w.path_length(p, s));
+    // The torus holds every ball, so its shortest path is at least as long as each ball's: take
+    // the ball whose path is longest, by golden-section search on ψ about the nearest approach.
+    let psi0 = nearest.y.atan2(nearest.x);
+    let (mut lo, mut hi) = (psi0 - SEARCH, psi0 + SEARCH);
+    for _ in 0..STEPS {
+        let (m1, m2) = (hi - golden * (hi - lo), lo + golden * (hi - lo));
+        if length(m1) > length(m2) {
+            hi = m2;
+        } else {
+            lo = m1;
         }
     }
-    match best {
+    match ball(0.5 * (lo + hi)).or_else(|| ball(psi0)) {
         Some(w) => Outcome::Mandatory(w),
         None => Outcome::NoWrap,
-    }
-}
-
-/// The middle of a great-circle arc of radius r about `centre` between the wrapping's tangent
-/// points (the arc is shorter than a half turn here: the ball is wrapped the short way).
-fn arc_middle(w: &Wrapping, centre: &Vec3, r: f64) -> Vec3 {
-    let sum = (w.first_tangent - centre) + (w.last_tangent - centre);
-    let n = sum.norm();
-    if n > 0.0 {
-        centre + r * sum / n
-    } else {
-        w.first_tangent
     }
 }
