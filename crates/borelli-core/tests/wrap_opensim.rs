@@ -146,22 +146,6 @@ fn compare(data: &Value) -> Vec<Comparison> {
                 ours.len(),
                 tangents.len(),
             ));
-            if std::env::var("WRAP_DEBUG").is_ok() {
-                eprintln!(
-                    "{muscle} {} {}: ours {:.9} theirs {expected:.9} ({:+.2e}); tangents {} vs {}",
-                    p["r_shoulder_elev"],
-                    p["r_elbow_flex"],
-                    path.length,
-                    path.length - expected,
-                    ours.len(),
-                    tangents.len()
-                );
-            }
-            if std::env::var("WRAP_DEBUG").is_ok() && ours.len() == tangents.len() {
-                for (a, b) in ours.iter().zip(&tangents) {
-                    eprintln!("    ours {a:?} theirs {b:?} ({:.2e})", (a - b).norm());
-                }
-            }
             if ours.len() == tangents.len() {
                 for (a, b) in ours.iter().zip(&tangents) {
                     worst_tangent = worst_tangent.max((a - b).norm());
