@@ -14,6 +14,10 @@ shoulder elevation and elbow flexion poses and, for every muscle whose path has 
 - OpenSim's path length (`GeometryPath::getLength`, m) and current path (`getCurrentPath`: the path
   points and wrap tangent points in ground, each wrap point named by its wrap object).
 
+The same is recorded for two variants of arm26 made in memory, since arm26 has no sphere or
+torus: `sphere_variant` (TRIlat and TRImed over a WrapSphere, unrestricted and +x only, in place of
+the TRI cylinder) and `torus_variant` (TRIlat threading a WrapTorus).
+
 Writes JSON (default crates/borelli-core/tests/data/arm26_wrap_reference.json), read by
 crates/borelli-core/tests/wrap_opensim.rs. The model is OpenSim arm26 (Holzbaur et al. 2005),
 CC BY 3.0; the file says so.
@@ -34,6 +38,10 @@ VENV = Path(
 )
 SHOULDER = [-0.5, 0.0, 0.5, 1.0, 1.5]
 ELBOW = [0.0, 0.4, 0.8, 1.2, 1.6, 2.0, 2.26]
+# Body-fixed XYZ rotation (rad) and translation (m) of the torus in r_humerus: Z along TRIlat's
+# segment from its 4th to its 5th point at 1 rad of elbow flexion, the segment 15 mm off the axis.
+TORUS_ROTATION = [1.5767037492204103, 0.08009483766728365, 3.1411199998193218]
+TORUS_TRANSLATION = [-0.03152550986113156, -0.2794394273171415, -0.012143028606766686]
 
 
 def ensure_venv():
@@ -91,6 +99,10 @@ def shape_of(osim, wo):
     elif kind == "WrapEllipsoid":
         e = osim.WrapEllipsoid.safeDownCast(wo)
         out.update(shape="ellipsoid", semi_axes=vec(e.get_dimensions()))
+    elif kind == "WrapTorus":
+        t = osim.WrapTorus.safeDownCast(wo)
+        out.update(shape="torus", inner_radius=t.get_inner_radius(),
+                   outer_radius=t.get_outer_radius())
     elif kind == "WrapSphere":
         out.update(shape="sphere", radius=osim.WrapSphere.safeDownCast(wo).get_radius())
     else:
@@ -98,27 +110,14 @@ def shape_of(osim, wo):
     return out
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--fixtures", default=REPO.parent.parent / "shared" / "fixtures" / "opensim",
-                        type=Path)
-    parser.add_argument("--output", type=Path,
-                        default=REPO / "crates/borelli-core/tests/data/arm26_wrap_reference.json")
-    args = parser.parse_args()
-    if not (args.fixtures / "arm26" / "arm26.osim").exists():
-        args.fixtures = Path("/work/shared/fixtures/opensim")
-    ensure_venv()
-    import opensim as osim
-
-    osim.Logger.setLevelString("error")
-    model = osim.Model(str(args.fixtures / "arm26" / "arm26.osim"))
+def record(osim, model, only=None):
+    """Wrap objects, wrapped muscles and, per pose, inputs and OpenSim's paths (see the docstring)."""
     state = model.initSystem()
-
     muscles, objects = {}, {}
     for i in range(model.getMuscles().getSize()):
         muscle = model.getMuscles().get(i)
         wraps = muscle.getGeometryPath().getWrapSet()
-        if wraps.getSize() == 0:
+        if wraps.getSize() == 0 or (only is not None and muscle.getName() not in only):
             continue
         entries = []
         for k in range(wraps.getSize()):
@@ -162,18 +161,81 @@ def main():
                 pose["muscles"][name] = {"points": fixed, "length": gp.getLength(state),
                                          "path": path}
             poses.append(pose)
+    return {"wrap_objects": objects, "muscles": muscles, "poses": poses}
+
+
+def variant(osim, fixtures, wraps):
+    """arm26 with each (muscle, wrap object) pair's muscle wrapping over that object alone, the
+    object fixed on r_humerus; recorded for those muscles."""
+    model = osim.Model(str(fixtures / "arm26" / "arm26.osim"))
+    humerus = model.getBodySet().get("r_humerus")
+    for muscle, wrap in wraps:
+        humerus.addWrapObject(wrap)
+        path = model.getMuscles().get(muscle).updGeometryPath()
+        path.updWrapSet().clearAndDestroy()
+        path.addPathWrap(wrap)
+    model.finalizeConnections()
+    return record(osim, model, [m for m, _ in wraps])
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--fixtures", default=REPO.parent.parent / "shared" / "fixtures" / "opensim",
+                        type=Path)
+    parser.add_argument("--output", type=Path,
+                        default=REPO / "crates/borelli-core/tests/data/arm26_wrap_reference.json")
+    args = parser.parse_args()
+    if not (args.fixtures / "arm26" / "arm26.osim").exists():
+        args.fixtures = Path("/work/shared/fixtures/opensim")
+    ensure_venv()
+    import opensim as osim
+
+    osim.Logger.setLevelString("error")
+    model = osim.Model(str(args.fixtures / "arm26" / "arm26.osim"))
+    arm26 = record(osim, model)
+
+    # The same arm with TRIlat and TRImed wrapping over spheres in place of the TRI cylinder
+    # (arm26 itself has none): one unrestricted, one restricted to the surface's +x side.
+    def sphere(name, quadrant):
+        sphere = osim.WrapSphere()
+        sphere.setName(name)
+        sphere.set_radius(0.018)
+        sphere.set_translation(osim.Vec3(0.0028, -0.2919, -0.0069))
+        sphere.set_quadrant(quadrant)
+        return sphere
+
+    spheres = variant(osim, args.fixtures, [("TRIlat", sphere("TRIsphere", "all")),
+                                            ("TRImed", sphere("TRIsphere_x", "x"))])
+
+    # And with TRIlat threading a torus (tube 8 mm, centre circle 20 mm) on r_humerus whose axis
+    # runs along its last segment at 1 rad of elbow flexion, 15 mm off that segment.
+    torus = osim.WrapTorus()
+    torus.setName("TRItorus")
+    torus.set_inner_radius(0.008)
+    torus.set_outer_radius(0.02)
+    torus.set_xyz_body_rotation(osim.Vec3(*TORUS_ROTATION))
+    torus.set_translation(osim.Vec3(*TORUS_TRANSLATION))
+    tori = variant(osim, args.fixtures, [("TRIlat", torus)])
 
     out = {
         "source": "OpenSim arm26 (Holzbaur et al. 2005), CC BY 3.0; paths computed by OpenSim "
                   + osim.__version__ + " with bench/opensim_wrap_reference.py",
         "units": "m; rotations are row-major matrices of the wrap surface frame in ground",
-        "wrap_objects": objects,
-        "muscles": muscles,
-        "poses": poses,
+        **arm26,
+        "sphere_variant": {
+            "description": "arm26 with TRIlat and TRImed wrapping over an 18 mm WrapSphere on "
+                           "r_humerus at the TRI cylinder's origin instead of TRI",
+            **spheres,
+        },
+        "torus_variant": {
+            "description": "arm26 with TRIlat threading a WrapTorus (inner_radius 8 mm, "
+                           "outer_radius 20 mm) on r_humerus instead of wrapping over TRI",
+            **tori,
+        },
     }
     args.output.parent.mkdir(parents=True, exist_ok=True)
     args.output.write_text(json.dumps(out, separators=(",", ":")) + "\n")
-    print(f"wrote {args.output} ({len(poses)} poses, {len(muscles)} muscles)", file=sys.stderr)
+    print(f"wrote {args.output} ({len(arm26['poses'])} poses)", file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -5,11 +5,14 @@
 //!
 //! A wrap happens when the straight segment passes through the sphere (both of its intersections
 //! with the sphere lie strictly between p and s). With a quadrant, when an end point is on the
-//! forbidden side and the short arc's tangent points lie, taken together, toward the forbidden side
-//! (`((t₁ − p) + (t₂ − s))·axis` against the allowed sign), the path goes the long way round,
-//! over the allowed side: arc `r (2π − φ − α_p − α_s)`, OpenSim's far-side wrap.
+//! forbidden side, OpenSim's rule picks the side: each end takes, of its two tangent points, the
+//! one facing away from the ends (larger dot product with −(p + s)); if together they pull the
+//! path toward the forbidden side (`((t₁ − p) + (t₂ − s))·axis` against the allowed sign) both
+//! take their other tangent point. The arc is the great-circle arc between them, the long way
+//! round when the tangent points lie behind the pull (`(t₁ + t₂)·((t₁ − p) + (t₂ − s)) < 0`,
+//! OpenSim's far-side wrap).
 
-use super::{in_plane, on_allowed_side, positive, Outcome, Wrapping};
+use super::{in_plane, on_allowed_side, positive, side, Outcome, Wrapping};
 use crate::model::Quadrant;
 use crate::spatial::Vec3;
 use std::f64::consts::TAU;
@@ -33,10 +36,7 @@ pub(super) fn wrap(radius: f64, quadrant: Quadrant, p: &Vec3, s: &Vec3) -> Outco
         // p, the centre and s in a line: every plane through them holds a shortest path; take the
         // one that turns toward the quadrant's axis, or else toward the coordinate axis least
         // aligned with p.
-        let axis = match quadrant {
-            Quadrant::Positive(k) | Quadrant::Negative(k) => k,
-            Quadrant::All => e1.iamin(),
-        };
+        let axis = side(quadrant).map_or(e1.iamin(), |(k, _)| k);
         let mut w = Vec3::zeros();
         w[axis] = 1.0;
         normal = e1.cross(&w);
@@ -59,18 +59,25 @@ pub(super) fn wrap(radius: f64, quadrant: Quadrant, p: &Vec3, s: &Vec3) -> Outco
         last_tangent: t2,
         arc_length: r * near.2.max(0.0),
     };
-    let axis = match quadrant {
-        Quadrant::All => None,
-        Quadrant::Positive(k) => Some((k, 1.0)),
-        Quadrant::Negative(k) => Some((k, -1.0)),
-    };
-    if let Some((k, sign)) = axis {
-        let one_forbidden = !on_allowed_side(quadrant, p) || !on_allowed_side(quadrant, s);
-        if one_forbidden && sign * ((t1 - p) + (t2 - s))[k] < 0.0 {
+    if let Some((k, sign)) = side(quadrant) {
+        if !on_allowed_side(quadrant, p) || !on_allowed_side(quadrant, s) {
+            // Each end's tangent point facing away from the ends (OpenSim's choice), both swapped
+            // for the others when they would pull the path toward the forbidden side.
+            let near_p = [t1, in_plane(&e1, &e2, r, -alpha_p)];
+            let near_s = [t2, in_plane(&e1, &e2, r, phi + alpha_s)];
+            let away = -(p + s);
+            let mut i = usize::from(near_p[1].dot(&away) >= near_p[0].dot(&away));
+            let mut j = usize::from(near_s[1].dot(&away) >= near_s[0].dot(&away));
+            if sign * ((near_p[i] - p) + (near_s[j] - s))[k] < 0.0 {
+                (i, j) = (1 - i, 1 - j);
+            }
+            let (a, b) = (near_p[i], near_s[j]);
+            let between = (a.dot(&b) / (r * r)).clamp(-1.0, 1.0).acos();
+            let far_side = (a + b).dot(&((a - p) + (b - s))) < 0.0;
             wrapping = Wrapping {
-                first_tangent: in_plane(&e1, &e2, r, -alpha_p),
-                last_tangent: in_plane(&e1, &e2, r, phi + alpha_s),
-                arc_length: r * (TAU - phi - alpha_p - alpha_s),
+                first_tangent: a,
+                last_tangent: b,
+                arc_length: r * if far_side { TAU - between } else { between },
             };
         }
     }
