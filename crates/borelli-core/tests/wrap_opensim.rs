@@ -38,6 +38,10 @@ fn shape(v: &Value) -> WrapShape {
         "sphere" => WrapShape::Sphere {
             radius: v["radius"].as_f64().unwrap(),
         },
+        "torus" => WrapShape::Torus {
+            inner_radius: v["inner_radius"].as_f64().unwrap(),
+            outer_radius: v["outer_radius"].as_f64().unwrap(),
+        },
         other => panic!("unknown shape {other}"),
     }
 }
@@ -53,15 +57,24 @@ fn pose(v: &Value) -> Transform {
 
 struct Comparison {
     muscle: String,
+    /// Worst length error over the poses where OpenSim's path does not touch TRIlonghh, m.
+    worst_length_without_hh: f64,
     worst_length: f64,
     worst_tangent: f64,
     worst_longer: f64,
     wrapped_poses: usize,
+    /// Per pose: elbow angle (rad), Borelli's and OpenSim's lengths (m), and how many tangent
+    /// points each has.
+    per_pose: Vec<(f64, f64, f64, usize, usize)>,
 }
 
-fn compare() -> Vec<Comparison> {
-    let text = include_str!("data/arm26_wrap_reference.json");
-    let data: Value = serde_json::from_str(text).unwrap();
+fn reference() -> Value {
+    serde_json::from_str(include_str!("data/arm26_wrap_reference.json")).unwrap()
+}
+
+/// Every wrapped muscle of one model in the reference file (`data` is the file or its
+/// `sphere_variant`).
+fn compare(data: &Value) -> Vec<Comparison> {
     let objects = data["wrap_objects"].as_object().unwrap();
     let shapes: Vec<(String, WrapShape, Quadrant)> = objects
         .iter()
@@ -80,6 +93,8 @@ fn compare() -> Vec<Comparison> {
         let mut worst_tangent: f64 = 0.0;
         let mut wrapped_poses = 0;
         let mut worst_longer = f64::NEG_INFINITY;
+        let mut worst_length_without_hh: f64 = 0.0;
+        let mut per_pose = Vec::new();
         for p in data["poses"].as_array().unwrap() {
             let m = &p["muscles"][muscle];
             let points: Vec<Vec3> = m["points"].as_array().unwrap().iter().map(vec3).collect();
@@ -105,6 +120,9 @@ fn compare() -> Vec<Comparison> {
             worst_length = worst_length.max(error);
             worst_longer = worst_longer.max(path.length - expected);
             let theirs = m["path"].as_array().unwrap();
+            if !theirs.iter().any(|v| v["wrap"] == "TRIlonghh") {
+                worst_length_without_hh = worst_length_without_hh.max(error);
+            }
             let tangents: Vec<Vec3> = theirs
                 .iter()
                 .filter(|v| v.get("wrap").is_some())
@@ -121,17 +139,13 @@ fn compare() -> Vec<Comparison> {
             if !tangents.is_empty() {
                 wrapped_poses += 1;
             }
-            if std::env::var("WRAP_DEBUG").is_ok() {
-                eprintln!(
-                    "{muscle} {} {}: ours {:.9} theirs {expected:.9} ({:+.2e}); tangents {} vs {}",
-                    p["r_shoulder_elev"],
-                    p["r_elbow_flex"],
-                    path.length,
-                    path.length - expected,
-                    ours.len(),
-                    tangents.len()
-                );
-            }
+            per_pose.push((
+                p["r_elbow_flex"].as_f64().unwrap(),
+                path.length,
+                expected,
+                ours.len(),
+                tangents.len(),
+            ));
             if ours.len() == tangents.len() {
                 for (a, b) in ours.iter().zip(&tangents) {
                     worst_tangent = worst_tangent.max((a - b).norm());
@@ -142,17 +156,23 @@ fn compare() -> Vec<Comparison> {
         }
         out.push(Comparison {
             muscle: muscle.clone(),
+            worst_length_without_hh,
             worst_length,
             worst_tangent,
             worst_longer,
             wrapped_poses,
+            per_pose,
         });
     }
     out
 }
 
 fn comparison(muscle: &str) -> Comparison {
-    let all = compare();
+    comparison_in(&reference(), muscle)
+}
+
+fn comparison_in(data: &Value, muscle: &str) -> Comparison {
+    let all = compare(data);
     for c in &all {
         eprintln!(
             "{}: worst length error {:.2e} m, worst tangent point {:.2e} m, {} wrapped poses, \
@@ -161,6 +181,51 @@ fn comparison(muscle: &str) -> Comparison {
         );
     }
     all.into_iter().find(|c| c.muscle == muscle).unwrap()
+}
+
+/// arm26 with TRIlat and TRImed over an 18 mm sphere in place of TRI (unrestricted, and restricted
+/// to its +x side): OpenSim's great circles are exact too, and the two agree to rounding.
+#[test]
+fn arm26_sphere_variant_lengths_match_opensim() {
+    let data = reference();
+    for muscle in ["TRIlat", "TRImed"] {
+        let c = comparison_in(&data["sphere_variant"], muscle);
+        assert!(
+            c.wrapped_poses >= 20,
+            "{muscle}: {} wrapped poses",
+            c.wrapped_poses
+        );
+        assert!(
+            c.worst_tangent < 1e-9,
+            "{muscle}: tangent points {:.2e} m apart",
+            c.worst_tangent
+        );
+        assert!(c.worst_length < 1e-9, "{muscle}: {:.2e} m", c.worst_length);
+    }
+}
+
+/// arm26 with TRIlat threading a torus (8 mm tube, 20 mm centre circle) in place of TRI: where
+/// both wrap (elbow 0.4 to 2.0 rad) the lengths agree to 1e-7 m. At 2.26 rad the last segment
+/// crosses the torus plane 0.6 mm outside the centre circle: OpenSim still wraps it over the inner
+/// side, Borelli counts it as not threading the ring.
+#[test]
+fn arm26_torus_variant_lengths_match_opensim() {
+    let c = comparison_in(&reference()["torus_variant"], "TRIlat");
+    let mut both = 0;
+    for &(elbow, ours, theirs, n_ours, n_theirs) in &c.per_pose {
+        if elbow < 2.2 {
+            assert_eq!(n_ours, n_theirs, "elbow {elbow}: wraps differ");
+            assert!(
+                (ours - theirs).abs() < 1e-7,
+                "elbow {elbow}: {:.2e} m",
+                ours - theirs
+            );
+            both += usize::from(n_ours > 0);
+        } else {
+            assert_eq!((n_ours, n_theirs), (0, 2), "elbow {elbow}");
+        }
+    }
+    assert!(both >= 25, "{both} poses wrapped by both");
 }
 
 /// TRIlat, TRImed and BRA wrap over the TRI cylinder only. Borelli's helices are exactly tangent;
@@ -200,4 +265,58 @@ fn arm26_ellipsoid_wrapped_lengths_match_opensim() {
         c.worst_tangent
     );
     assert!(c.worst_length < 5e-6, "{:.2e} m", c.worst_length);
+}
+
+/// TRIlong wraps over TRI, TRIlonghh (ellipsoid, quadrant z) and TRIlongglen (cylinder, quadrant x)
+/// in turn, with repeated passes. Same wraps in every pose as OpenSim, and to 1e-5 m while
+/// TRIlonghh is not touched. Where it is (shoulder 1.5 rad), OpenSim's tangent point from the
+/// TRIlongglen side stops its iteration unconverged (the straight piece meets the surface 9° off
+/// tangent, see `opensim_trilonghh_tangent_point_is_not_tangent`), and its path is 3.6 mm longer
+/// than Borelli's exactly tangent one; never shorter.
+#[test]
+fn arm26_three_wrap_path_matches_opensim() {
+    let c = comparison("TRIlong");
+    assert!(c.wrapped_poses >= 20, "{} wrapped poses", c.wrapped_poses);
+    assert!(
+        c.worst_tangent.is_finite(),
+        "wraps in other poses than OpenSim"
+    );
+    assert!(
+        c.worst_length_without_hh < 1e-5,
+        "{:.2e} m",
+        c.worst_length_without_hh
+    );
+    assert!(c.worst_length < 4e-3, "{:.2e} m", c.worst_length);
+    assert!(
+        c.worst_longer < 1e-12,
+        "longer than OpenSim by {:.2e} m",
+        c.worst_longer
+    );
+}
+
+/// The reason for the gap above, in OpenSim's own output: the piece from TRIlongglen's last
+/// tangent point to TRIlonghh's first is not tangent to the ellipsoid there (cosine to the surface
+/// normal about −0.16), while Borelli's pieces are tangent to 1e-9.
+#[test]
+fn opensim_trilonghh_tangent_point_is_not_tangent() {
+    let data = reference();
+    let semi_axes = vec3(&data["wrap_objects"]["TRIlonghh"]["semi_axes"]);
+    let mut worst: f64 = 0.0;
+    for p in data["poses"].as_array().unwrap() {
+        let path = p["muscles"]["TRIlong"]["path"].as_array().unwrap();
+        let Some(i) = path.iter().position(|v| v["wrap"] == "TRIlonghh") else {
+            continue;
+        };
+        let frame = pose(&p["wrap_poses"]["TRIlonghh"]);
+        let tangent = frame.inverse_transform_point(&vec3(&path[i]["position"]));
+        let before = frame.inverse_transform_point(&vec3(&path[i - 1]["position"]));
+        let normal = tangent
+            .component_div(&semi_axes.component_mul(&semi_axes))
+            .normalize();
+        worst = worst.max(normal.dot(&(before - tangent).normalize()).abs());
+    }
+    assert!(
+        worst > 0.1,
+        "OpenSim's tangent point is tangent after all: cosine {worst}"
+    );
 }
