@@ -1,5 +1,5 @@
-//! Forward kinematics, Jacobians, moment arms, RNEA, CRBA and ABA allocate nothing per call once
-//! `Data` exists.
+//! Forward kinematics, Jacobians, moment arms (conditional, moving and wrapped paths too), RNEA,
+//! CRBA and ABA allocate nothing per call once `Data` exists.
 
 mod common;
 mod counting_allocator;
@@ -7,9 +7,15 @@ use counting_allocator::allocations;
 
 use borelli_core::dynamics::{aba, crba, rnea};
 use borelli_core::kinematics::{
-    forward_kinematics, forward_kinematics_acceleration, moment_arms, point_jacobian_full,
+    forward_kinematics, forward_kinematics_acceleration, moment_arms, muscle_length,
+    muscle_line_of_action, muscle_path, point_jacobian_full,
 };
-use borelli_core::model::{Data, MuscleId};
+use borelli_core::model::{
+    BodySpec, CoordinateFunction, CoordinateSpec, Data, JointKind, JointSpec, LocationFunction,
+    ModelBuilder, MovingLocation, MuscleId, MuscleSpec, PathPointKind, PathPointSpec, PathWrapSpec,
+    PointKind, PointSpec, Quadrant, WrapMethod, WrapObjectSpec, WrapShape,
+};
+use borelli_core::spatial::{Mat3, Transform, Vec3};
 use nalgebra::DMatrix;
 
 #[test]
@@ -34,4 +40,109 @@ fn the_hot_paths_allocate_nothing_per_call() {
         aba(&model, &mut data, &q, &v, &tau, &[]).unwrap();
         assert_eq!(allocations() - before, 0, "seed {seed}");
     }
+}
+
+/// A path with a conditional point, a moving insertion and a cylinder it wraps over: its length,
+/// line of action and moment arms allocate nothing per call, wrapped or not.
+#[test]
+fn conditional_moving_and_wrapped_paths_allocate_nothing_per_call() {
+    let mut b = ModelBuilder::new("knee");
+    b.add_body(BodySpec {
+        name: "shank".into(),
+        mass: 1.0,
+        centre_of_mass: Vec3::zeros(),
+        inertia: Mat3::identity() * 0.01,
+    });
+    b.add_joint(
+        JointSpec::new(
+            "knee",
+            JointKind::Revolute { axis: Vec3::z() },
+            "ground",
+            "shank",
+        )
+        .with_coordinates(vec![CoordinateSpec::new("knee", [-3.0, 3.0])]),
+    );
+    for (name, body, x, y) in [
+        ("O", "ground", -2.0, 0.0),
+        ("V", "ground", -1.0, -0.6),
+        ("I", "shank", 2.0, 0.0),
+    ] {
+        b.add_point(PointSpec {
+            name: name.into(),
+            body: body.into(),
+            location: Vec3::new(x, y, 0.0),
+            kind: PointKind::MuscleAttachment,
+        });
+    }
+    b.add_wrap_object(WrapObjectSpec {
+        name: "condyle".into(),
+        body: "ground".into(),
+        pose: Transform::identity(),
+        shape: WrapShape::Cylinder {
+            radius: 0.5,
+            length: 1.0,
+        },
+        quadrant: Quadrant::Negative(1),
+    });
+    let constant = |value| LocationFunction {
+        coordinate: None,
+        function: CoordinateFunction::Constant { value },
+    };
+    b.add_muscle(
+        MuscleSpec::through(
+            "m",
+            vec![
+                PathPointSpec::fixed("O"),
+                PathPointSpec {
+                    point: "V".into(),
+                    kind: PathPointKind::Conditional {
+                        coordinate: "knee".into(),
+                        range: [-1.0, 0.15],
+                    },
+                },
+                PathPointSpec {
+                    point: "I".into(),
+                    kind: PathPointKind::Moving(Box::new(MovingLocation {
+                        frame: Transform::identity(),
+                        location: [
+                            LocationFunction {
+                                coordinate: Some("knee".into()),
+                                function: CoordinateFunction::Linear {
+                                    slope: 0.1,
+                                    intercept: 2.0,
+                                },
+                            },
+                            constant(0.0),
+                            constant(0.0),
+                        ],
+                    })),
+                },
+            ],
+        )
+        .with_wraps(vec![PathWrapSpec {
+            wrap_object: "condyle".into(),
+            range: None,
+            method: WrapMethod::Hybrid,
+        }]),
+    );
+    let model = b.build().unwrap();
+    let mut data = Data::new(&model);
+    let mut arms = vec![0.0; model.nv()];
+    let mut total = 0.0;
+    let mut wrapped = 0;
+    forward_kinematics(&model, &mut data, &[0.0]).unwrap();
+    muscle_length(&model, &mut data, MuscleId(0));
+    let before = allocations();
+    for k in 0..40 {
+        let theta = -0.6 + 0.03 * f64::from(k);
+        forward_kinematics(&model, &mut data, &[theta]).unwrap();
+        total += muscle_length(&model, &mut data, MuscleId(0));
+        moment_arms(&model, &mut data, MuscleId(0), &mut arms).unwrap();
+        total +=
+            arms[0] + muscle_line_of_action(&model, &mut data, MuscleId(0)).map_or(0.0, |u| u.x);
+        let path = muscle_path(&model, &mut data, MuscleId(0));
+        wrapped += usize::from((0..path.vertices().len() - 1).any(|i| path.is_arc(i)));
+    }
+    assert_eq!(allocations() - before, 0);
+    assert!(total.is_finite() && wrapped > 0);
 }
