@@ -30,7 +30,7 @@ fn model_info_of_arm26_lists_its_coordinates_and_warns_once_per_wrap() {
     assert_eq!(names, ["r_shoulder_elev", "r_elbow_flex"]);
     assert_eq!(v["muscles"].as_array().unwrap().len(), 6);
     assert_eq!(stderr.matches("WrapCylinder 'TRI'").count(), 1, "{stderr}");
-    assert_eq!(stderr.matches("warning: ").count(), 12, "{stderr}");
+    assert_eq!(stderr.matches("warning: ").count(), 11, "{stderr}");
 
     let table = Command::new(env!("CARGO_BIN_EXE_borelli"))
         .args(["model", "info", &path])

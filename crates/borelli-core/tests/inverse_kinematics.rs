@@ -584,7 +584,53 @@ fn numerical_ik_respects_coordinate_ranges() {
         assert!(inside_ranges(&model, report.q), "seed {seed} beyond");
         assert!(report.range_violations.is_empty());
         assert!(report.max_error.is_finite());
+        // Unbounded (OpenSim's unclamped coordinates), the same targets are reached past the ranges.
+        ws.set_bounded(&vec![false; model.coordinates().len()])
+            .unwrap();
+        let near = perturbed(&model, &beyond, 0.1, seed);
+        let report = inverse_kinematics(&model, &mut ws, &targets, &near, &settings).unwrap();
+        assert!(report.max_error < 1e-8, "seed {seed} unbounded: {report:?}");
+        assert!(!report.range_violations.is_empty(), "seed {seed} unbounded");
     }
+}
+
+#[test]
+fn unbounded_coordinates_need_one_flag_per_coordinate() {
+    let arm = notesbook_arm(NotesbookSubject::AdultMale);
+    let mut ws = IkWorkspace::new(&arm, 1);
+    let found = ws.set_bounded(&[false]);
+    assert!(matches!(
+        found,
+        Err(KinematicsError::WrongLength {
+            expected: 3,
+            found: 1,
+            ..
+        })
+    ));
+}
+
+#[test]
+fn without_the_jacobian_analysis_the_solution_is_the_same() {
+    let arm = notesbook_arm(NotesbookSubject::AdultMale);
+    let (body, local) = tip_of(&arm, "hand_tip");
+    let targets = [
+        IkTarget::point(body, local, Vec3::new(0.085, -0.426, 0.0)),
+        IkTarget::planar_angle(body, 0.0),
+    ];
+    let start = [-2.0, 1.0, 1.0];
+    let mut ws = IkWorkspace::new(&arm, targets.len());
+    let analysed = inverse_kinematics(&arm, &mut ws, &targets, &start, &IkSettings::default())
+        .unwrap()
+        .q
+        .to_vec();
+    let settings = IkSettings {
+        jacobian_analysis: false,
+        ..IkSettings::default()
+    };
+    let report = inverse_kinematics(&arm, &mut ws, &targets, &start, &settings).unwrap();
+    assert_eq!(report.q, analysed.as_slice());
+    assert!(report.jacobian.is_none() && report.singular_values.is_empty());
+    assert!(report.max_error < 1e-9);
 }
 
 #[test]
@@ -625,9 +671,9 @@ fn numerical_ik_with_a_planar_angle_finds_the_admissible_closed_form_branch() {
         for (a, b) in report.q.iter().zip(&down.angles) {
             assert!((a - b).abs() < 1e-8, "{:?} vs {:?}", report.q, down.angles);
         }
-        assert_eq!(report.jacobian.rank, 3);
+        assert_eq!(report.jacobian.unwrap().rank, 3);
         assert!(
-            (report.jacobian.condition_number - down.jacobian.condition_number).abs()
+            (report.jacobian.unwrap().condition_number - down.jacobian.condition_number).abs()
                 < 1e-6 * down.jacobian.condition_number
         );
     }
@@ -669,7 +715,9 @@ fn numerical_ik_reports_singular_and_unreachable_poses() {
     assert_ne!(report.status, IkStatus::Reached);
     assert!((report.max_error - (2.0 - (0.272 + 0.252 + 0.091))).abs() < 1e-6);
     assert!(report.q.iter().all(|v| v.is_finite()));
-    assert!(report.jacobian.condition_number.is_finite() || report.jacobian.singular);
+    assert!(
+        report.jacobian.unwrap().condition_number.is_finite() || report.jacobian.unwrap().singular
+    );
 }
 
 #[test]
@@ -691,7 +739,7 @@ fn numerical_ik_holds_locked_coordinates() {
     assert_eq!((report.q[0], report.q[2]), (0.2, -0.1));
     assert!((report.q[1] - 1.1).abs() < 1e-8);
     // One free coordinate: the task dimension is 1.
-    assert_eq!(report.jacobian.task_dimension, 1);
+    assert_eq!(report.jacobian.unwrap().task_dimension, 1);
 }
 
 #[test]
@@ -793,7 +841,7 @@ fn final_jacobian_singular_values_are_analyse_jacobians() {
                 reference.singular_values
             );
         }
-        assert_eq!(report.jacobian.rank, reference.rank);
+        assert_eq!(report.jacobian.unwrap().rank, reference.rank);
     }
 }
 

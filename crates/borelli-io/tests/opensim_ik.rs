@@ -6,9 +6,9 @@ use std::path::PathBuf;
 use borelli_core::kinematics::inverse::IkSettings;
 use borelli_io::c3d::C3dSettings;
 use borelli_io::opensim::{
-    marker_tasks_for_all, read_ik_setup_file, read_osim_file, read_storage_file, read_trc_file,
-    solve_ik_setup, solve_ik_trial, write_storage, IkMarkerTask, IkTrialTasks, MarkerTable,
-    MotionType,
+    ik_tool_settings, marker_tasks_for_all, read_ik_setup_file, read_osim_file, read_storage_file,
+    read_trc_file, solve_ik_setup, solve_ik_trial, write_storage, IkMarkerTask, IkTrialTasks,
+    MarkerTable, MotionType,
 };
 
 mod shared;
@@ -28,7 +28,7 @@ fn gait2354_walk_ik_reproduces_opensims_reference_motion() {
     let setup = read_ik_setup_file(&setup_path).unwrap();
     let run = solve_ik_setup(
         &setup,
-        &IkSettings::default(),
+        &ik_tool_settings(setup.accuracy),
         &C3dSettings::default(),
         |_, _| {},
     )
@@ -210,6 +210,6 @@ fn a_marker_missing_from_a_frame_is_left_out_of_that_frame_only() {
     assert_eq!(used[5], 2);
     assert!(used.iter().enumerate().all(|(i, &n)| i == 5 || n == 3));
     // The two remaining markers still fix the arm: the frame barely moves.
-    let (a, b) = (&with.frames[5].coordinates, &without.frames[5].coordinates);
+    let (a, b) = (with.coordinates(5), without.coordinates(5));
     assert!((a[1] - b[1]).abs() < 0.05, "elbow {} vs {} rad", a[1], b[1]);
 }

@@ -116,8 +116,7 @@ fn arm26_warnings_name_its_four_wrap_surfaces_and_seven_path_wraps() {
         .iter()
         .any(|w| w.component.starts_with("PathWrap")
             && w.message.contains("'BIClong' wraps over 'BIClonghh'")));
-    // Plus the one naming the unclamped coordinates.
-    assert_eq!(arm.warnings.len(), 12);
+    assert_eq!(arm.warnings.len(), 11);
     assert!(arm.warnings.iter().all(|w| w.at.line_column.is_some()));
 }
 
@@ -184,7 +183,7 @@ fn gait2354_warnings_name_its_twelve_conditional_and_four_moving_path_points() {
     assert!(conditional
         .message
         .contains("/jointset/knee_r/knee_angle_r"));
-    assert_eq!(gait.warnings.len(), 12 + 4 + 1);
+    assert_eq!(gait.warnings.len(), 12 + 4);
 }
 
 /// The knee's translations are splines of its angle (gait2354's `knee_r` spatial transform):
@@ -343,7 +342,7 @@ fn pin_slider_and_offset_frames_turn_and_move_as_opensim_says() {
 <MarkerSet><objects><Marker name="tip"><socket_parent_frame>/bodyset/b</socket_parent_frame><location>0.5 0 0</location></Marker></objects></MarkerSet>
 </Model></OpenSimDocument>"#;
     let osim = read_osim_str(text, "m.osim").unwrap();
-    assert!(osim.warnings.len() == 1, "{:?}", osim.warnings);
+    assert!(osim.warnings.is_empty(), "{:?}", osim.warnings);
     let model = &osim.model;
     assert_eq!(model.gravity().z, -9.8);
     assert!(model.coordinates()[1].locked);

@@ -15,8 +15,8 @@ use borelli_core::kinematics::KinematicsError;
 use borelli_core::model::{BodyId, Data, Model, PointId, RangeViolation};
 use borelli_core::spatial::Vec3;
 use borelli_io::opensim::{
-    marker_tasks_for_all, read_ik_setup_file, read_marker_file, read_osim_file, solve_ik_setup,
-    solve_ik_trial, write_storage, IkTrial, IkTrialTasks, OsimModel,
+    ik_tool_settings, marker_tasks_for_all, read_ik_setup_file, read_marker_file, read_osim_file,
+    solve_ik_setup, solve_ik_trial, write_storage, IkTrial, IkTrialTasks, OsimModel,
 };
 use clap::{Args, ValueEnum};
 use serde_json::{json, Map, Value};
@@ -398,6 +398,10 @@ fn numerical_report(
 ) -> Result<Report> {
     let mut ws = IkWorkspace::new(model, targets.len());
     let r = inverse_kinematics(model, &mut ws, targets, start, &IkSettings::default())?;
+    // The default settings ask for the final Jacobian's analysis.
+    let jacobian = r
+        .jacobian
+        .context("the solve did not analyse its final Jacobian")?;
     let status = match r.status {
         IkStatus::Reached => "reached",
         IkStatus::Stationary => "stationary (targets not all reached)",
@@ -415,10 +419,10 @@ fn numerical_report(
     summary.push(vec!["rms error".into(), format!("{:.2e}", r.rms_error)]);
     summary.push(vec!["max error".into(), format!("{:.2e}", r.max_error)]);
     summary.push(vec!["admissible".into(), violations.is_empty().to_string()]);
-    summary.push(vec!["singular".into(), r.jacobian.singular.to_string()]);
+    summary.push(vec!["singular".into(), jacobian.singular.to_string()]);
     summary.push(vec![
         "condition number".into(),
-        num(r.jacobian.condition_number, 2),
+        num(jacobian.condition_number, 2),
     ]);
     if !violations.is_empty() {
         summary.notes.push(format!(
@@ -453,8 +457,8 @@ fn numerical_report(
         "iterations": r.iterations,
         "rms_error": json_num(r.rms_error),
         "max_error": json_num(r.max_error),
-        "singular": r.jacobian.singular,
-        "condition_number": json_num(r.jacobian.condition_number),
+        "singular": jacobian.singular,
+        "condition_number": json_num(jacobian.condition_number),
     });
     Ok(Report {
         json: json!({
@@ -493,7 +497,7 @@ fn run_setup(
     let started = Instant::now();
     let run = solve_ik_setup(
         &setup,
-        &IkSettings::default(),
+        &ik_tool_settings(setup.accuracy),
         &c3d.settings(),
         |done, total| {
             bar.set_length(total as u64);
@@ -561,7 +565,8 @@ fn run_markers(markers_path: &Path, args: &IkArgs, global: &GlobalArgs) -> Resul
         &model,
         &markers,
         &tasks,
-        &IkSettings::default(),
+        // OpenSim's default accuracy.
+        &ik_tool_settings(1e-5),
         |done, total| {
             bar.set_length(total as u64);
             bar.set_position(done as u64);

@@ -9,8 +9,8 @@
 //!
 //! over the markers present in that frame and the applied coordinate tasks, minimized by
 //! [`inverse_kinematics`] (which minimizes `½ Σ w′|e|²`: marker weights enter as `wᵢ / Σ wᵢ`,
-//! coordinate weights as `2 ωⱼ`), with coordinates inside their ranges and locked coordinates held
-//! at their defaults.
+//! coordinate weights as `2 ωⱼ`), with clamped coordinates inside their ranges (OpenSim's
+//! `AssemblySolver` restricts only those) and locked coordinates held at their defaults.
 
 use std::path::Path;
 
@@ -44,13 +44,11 @@ pub struct IkTrialTasks {
     pub time_range: Option<(f64, f64)>,
 }
 
-/// One solved frame.
+/// One solved frame (its coordinates are [`IkTrial::coordinates`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct IkFrame {
     /// The marker file's time stamp, s.
     pub time: f64,
-    /// Every coordinate's value, in the model's coordinate order, rad or m.
-    pub coordinates: Vec<f64>,
     /// Markers that took part (present in this frame).
     pub markers_used: usize,
     /// Σ‖eᵢ‖² over those markers, unweighted, m².
@@ -72,6 +70,29 @@ pub struct IkTrial {
     pub markers: Vec<String>,
     /// The frames.
     pub frames: Vec<IkFrame>,
+    /// Every frame's coordinates one after the other, each in the model's coordinate order, rad
+    /// or m (see [`IkTrial::coordinates`]).
+    values: Vec<f64>,
+}
+
+/// The solver settings of OpenSim's IK tool at `accuracy` (the setup's `<accuracy>`, OpenSim's
+/// default 1e-5): a frame is solved when the Levenberg–Marquardt step is shorter than `accuracy`
+/// × (|q| + `accuracy`), the digits to which OpenSim says its solution can be trusted; damping
+/// starts small (τ = 1e-9), since each frame starts from the previous frame's solution; and the
+/// final Jacobian is not analysed.
+///
+/// OpenSim's assembler hands `accuracy` to its L-BFGS optimizer as the gradient test
+/// `|∇f| ≤ accuracy · max(1, |q|)` (Nocedal's `lbfgs`). On the gait2354 walk, where lumbar
+/// rotation hardly changes the marker error, stopping Levenberg–Marquardt at that gradient leaves
+/// it 0.8° from the minimum, while OpenSim's line searches end within 0.12° of it; the step test
+/// stays within 0.001° of the fully converged motion.
+pub fn ik_tool_settings(accuracy: f64) -> IkSettings {
+    IkSettings {
+        step_tolerance: accuracy,
+        damping: 1e-9,
+        jacobian_analysis: false,
+        ..IkSettings::default()
+    }
 }
 
 /// A setup run: the model it names and its trial.
@@ -107,8 +128,9 @@ fn model_marker(model: &OsimModel, name: &str) -> Option<usize> {
 }
 
 /// Solves the frames of `markers` that `tasks.time_range` selects, each from the previous frame's
-/// solution (the first from the model's default pose). `progress(done, total)` is called after
-/// every frame.
+/// solution (the first from the model's default pose), with the clamped coordinates of `model`
+/// inside their ranges. `progress(done, total)` is called after every frame (see
+/// [`ik_tool_settings`] for OpenSim's `settings`).
 ///
 /// Errors when no marker is common to the model, the marker file and the applied tasks, no frame
 /// lies in the time range, a coordinate task names a coordinate the model lacks (or a `from_file`
@@ -177,9 +199,26 @@ pub fn solve_ik_trial(
     }
 
     let mut workspace = IkWorkspace::new(m, used.len() + coordinate_tasks.len());
+    let clamped: Vec<bool> = m
+        .coordinates()
+        .iter()
+        .map(|c| {
+            model
+                .coordinates
+                .iter()
+                .any(|o| o.name == c.name && o.clamped)
+        })
+        .collect();
+    workspace
+        .set_bounded(&clamped)
+        .map_err(|error| IkTrialError::Solve {
+            time: markers.times()[selected[0]],
+            error,
+        })?;
     let mut targets = Vec::with_capacity(workspace.max_targets());
     let mut q = m.default_configuration();
     let mut frames = Vec::with_capacity(selected.len());
+    let mut values = Vec::with_capacity(selected.len() * m.coordinates().len());
     for (done, &f) in selected.iter().enumerate() {
         let time = markers.times()[f];
         targets.clear();
@@ -215,13 +254,13 @@ pub fn solve_ik_trial(
         q.copy_from_slice(report.q);
         let errors = &report.target_errors[..markers_used];
         let total_squared_error: f64 = errors.iter().map(|e| e * e).sum();
+        values.extend(
+            m.coordinates()
+                .iter()
+                .map(|c| c.q_index.map_or(f64::NAN, |i| q[i])),
+        );
         frames.push(IkFrame {
             time,
-            coordinates: m
-                .coordinates()
-                .iter()
-                .map(|c| c.q_index.map_or(f64::NAN, |i| q[i]))
-                .collect(),
             markers_used,
             total_squared_error,
             rms_error: if markers_used > 0 {
@@ -241,6 +280,7 @@ pub fn solve_ik_trial(
             .map(|&(column, _, _)| markers.names()[column].clone())
             .collect(),
         frames,
+        values,
     })
 }
 
@@ -300,6 +340,13 @@ pub fn is_rotational(model: &OsimModel, label: &str) -> bool {
 }
 
 impl IkTrial {
+    /// Frame `frame`'s coordinates, in the model's coordinate order, rad or m; empty past the
+    /// last frame.
+    pub fn coordinates(&self, frame: usize) -> &[f64] {
+        let n = self.values.len() / self.frames.len().max(1);
+        self.values.get(frame * n..(frame + 1) * n).unwrap_or(&[])
+    }
+
     /// The motion as OpenSim's IK writes it: a table named `Coordinates` with every coordinate of
     /// `model` (the model the trial was solved on), rotational coordinates in degrees, the others
     /// in m (or as the model defines them), one row per frame at the marker file's times. Errors
@@ -311,8 +358,9 @@ impl IkTrial {
             .iter()
             .map(|c| c.name.clone())
             .collect();
-        let columns = (0..labels.len())
-            .map(|k| self.frames.iter().map(|f| f.coordinates[k]).collect())
+        let n = labels.len();
+        let columns = (0..n)
+            .map(|k| self.values.iter().skip(k).step_by(n).copied().collect())
             .collect();
         let mut table = Table::new("Coordinates", labels, self.times(), columns, false)?;
         table.to_degrees(|label| is_rotational(model, label));

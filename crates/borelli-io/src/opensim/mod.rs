@@ -25,8 +25,8 @@ pub use external_loads::{
 };
 pub use id_trial::{IdSetupTrial, IdTrial, IdTrialError, IdTrialSettings, ID_TABLE_NAME};
 pub use ik_trial::{
-    is_rotational, marker_tasks_for_all, solve_ik_setup, solve_ik_trial, IkFrame, IkSetupTrial,
-    IkTrial, IkTrialTasks,
+    ik_tool_settings, is_rotational, marker_tasks_for_all, solve_ik_setup, solve_ik_trial, IkFrame,
+    IkSetupTrial, IkTrial, IkTrialTasks,
 };
 pub use model::{
     read_osim_file, read_osim_str, MotionType, OsimCoordinate, OsimModel, OsimWarning,

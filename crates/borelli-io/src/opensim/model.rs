@@ -62,8 +62,8 @@ pub struct OsimCoordinate {
     pub name: String,
     /// How it moves its joint.
     pub motion_type: MotionType,
-    /// `<clamped>`: OpenSim keeps it inside its range. Borelli's inverse kinematics keeps every
-    /// coordinate inside its range, clamped or not.
+    /// `<clamped>`: inverse kinematics keeps it inside its range (OpenSim's and Borelli's marker
+    /// trials alike); an unclamped coordinate may leave it.
     pub clamped: bool,
 }
 
@@ -126,8 +126,7 @@ pub fn read_osim_file(path: impl AsRef<Path>) -> Result<OsimModel, OpenSimFileEr
 /// are `<credits>`, `<publications>`, units, and constraints whose `<isEnforced>` is false.
 /// Wrap objects, constraints, contact geometry, controllers, probes, components, forces other
 /// than muscles, `BallJoint`/`FreeJoint` rotations (OpenSim integrates them as quaternions),
-/// prescribed coordinates and unclamped coordinates are each reported in
-/// [`OsimModel::warnings`].
+/// and prescribed coordinates are each reported in [`OsimModel::warnings`].
 pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileError> {
     let xml = Xml::parse(text, origin)?;
     let model_node = xml.tool("Model")?;
@@ -173,7 +172,6 @@ pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileE
         coordinates.extend(extra);
         builder.add_joint(spec);
     }
-    reader.unclamped_warning(model_node, &coordinates);
     reader.constraints(model_node);
     let mut point_names = HashSet::new();
     for marker in objects(model_node, "MarkerSet") {
@@ -713,28 +711,6 @@ impl<'x, 'a> Reader<'x, 'a> {
             function,
             coordinates: indices,
         })
-    }
-
-    /// One warning naming the coordinates the file leaves unclamped, whose behaviour differs.
-    fn unclamped_warning(&mut self, model: Node, coordinates: &[OsimCoordinate]) {
-        let unclamped: Vec<&str> = coordinates
-            .iter()
-            .filter(|c| !c.clamped)
-            .map(|c| c.name.as_str())
-            .collect();
-        if unclamped.is_empty() {
-            return;
-        }
-        let joint_set = child(model, "JointSet").unwrap_or(model);
-        self.warn(
-            joint_set,
-            format!(
-                "{} coordinate(s) are not clamped, so OpenSim's inverse kinematics may take them \
-                 past their ranges; Borelli's keeps every coordinate inside its range: {}",
-                unclamped.len(),
-                unclamped.join(", ")
-            ),
-        );
     }
 
     /// One warning per enforced constraint: the core's models are trees without constraints.

@@ -1,5 +1,6 @@
 //! Numerical inverse kinematics of any model: Levenberg–Marquardt on weighted point, planar-angle,
-//! orientation and coordinate targets, with coordinate ranges as bounds.
+//! orientation and coordinate targets, with coordinate ranges as bounds (every coordinate's by
+//! default; [`IkWorkspace::set_bounded`] chooses, as OpenSim bounds only its clamped coordinates).
 //!
 //! Each iteration stacks the weighted residuals `e` (target − reached, `√wᵢ` per target) and their
 //! Jacobian `J` (point and angular-velocity Jacobians in ground, a unit row for a coordinate target,
@@ -11,19 +12,23 @@
 //! (damped least squares: Wampler 1986, *IEEE Trans. SMC* 16:93; Nakamura & Hanafusa 1986, *ASME J.
 //! Dyn. Syst. Meas. Control* 108:163; Levenberg 1944, Marquardt 1963), then moves `q ← q ⊕ δ` through
 //! [`Model::integrate`] (so quaternion ball and free joints stay on their groups) and clamps every
-//! coordinate to its range. λ follows Nielsen's gain-ratio rule (Madsen, Nielsen & Tingleff 2004,
+//! bounded coordinate to its range. λ follows Nielsen's gain-ratio rule (Madsen, Nielsen & Tingleff 2004,
 //! *Methods for non-linear least squares problems* §3.2): a step is kept only when it lowers
 //! `½|e|²`. A coordinate at a bound whose gradient pushes outward is held for that iteration (a
 //! projected active set), so a bound never stalls the others.
+//!
+//! The Jacobian's column for degree of freedom k is the joint's motion-subspace column carried to
+//! ground, `(ωₖ, vₖ)`, once per pose; a point p on a body below the joint then has the column
+//! `vₖ + ωₖ × p` (Featherstone 2008 §4.4; Pinocchio's `computeJointJacobians`).
 //!
 //! Every buffer lives in an [`IkWorkspace`]: a solve allocates nothing, for marker IK over many frames.
 
 use nalgebra::{DMatrix, DVector, Rotation3, UnitQuaternion};
 use serde::Deserialize;
 
-use super::super::{check_input, forward_kinematics, point_jacobian_full, KinematicsError};
+use super::super::{check_input, forward_kinematics, KinematicsError};
 use crate::model::{BodyId, CoordinateId, Data, Model, RangeViolation};
-use crate::spatial::{Mat3, Vec3};
+use crate::spatial::{Mat3, Motion, Vec3};
 
 /// One thing the model should reach. Errors are measured in ground; weights are dimensionless
 /// multipliers of the squared error (so a weight trades m² against rad² for mixed targets).
@@ -158,7 +163,7 @@ pub struct IkSettings {
     /// is below this (m² or rad² per unit coordinate). Default 1e-14.
     pub gradient_tolerance: f64,
     /// A least-squares minimum is declared when the step is shorter than this times (|q| + this),
-    /// rad or m. Default 1e-12.
+    /// rad or m: the relative accuracy of the solution. Default 1e-12.
     pub step_tolerance: f64,
     /// Largest number of iterations (linear solves). Default 200.
     pub max_iterations: usize,
@@ -169,6 +174,10 @@ pub struct IkSettings {
     pub rank_tolerance: f64,
     /// Tolerance of the range-violation report, rad or m. Default 1e-9.
     pub range_tolerance: f64,
+    /// Whether the report carries the final Jacobian's rank and singular values
+    /// ([`IkReport::jacobian`]); their SVD costs more than a whole solve of a warm-started marker
+    /// frame. Default true.
+    pub jacobian_analysis: bool,
 }
 
 impl Default for IkSettings {
@@ -181,6 +190,7 @@ impl Default for IkSettings {
             damping: 1e-3,
             rank_tolerance: 1e-9,
             range_tolerance: 1e-9,
+            jacobian_analysis: true,
         }
     }
 }
@@ -229,11 +239,13 @@ pub struct IkReport<'a> {
     pub rms_error: f64,
     /// Largest of `target_errors`.
     pub max_error: f64,
-    /// Coordinates of `q` outside their ranges: only locked coordinates held where the start put them.
+    /// Coordinates of `q` outside their ranges: locked coordinates held where the start put them,
+    /// and unbounded ones (see [`IkWorkspace::set_bounded`]).
     pub range_violations: &'a [RangeViolation],
-    /// The final Jacobian's rank and conditioning.
-    pub jacobian: IkJacobian,
-    /// Its singular values, largest first (len `task_dimension`).
+    /// The final Jacobian's rank and conditioning; `None` unless
+    /// [`IkSettings::jacobian_analysis`].
+    pub jacobian: Option<IkJacobian>,
+    /// Its singular values, largest first (len `task_dimension`; empty without the analysis).
     pub singular_values: &'a [f64],
 }
 
@@ -252,7 +264,6 @@ pub struct IkWorkspace {
     errors: Vec<f64>,
     errors_trial: Vec<f64>,
     jacobian: DMatrix<f64>,
-    full: DMatrix<f64>,
     normal: DMatrix<f64>,
     gradient: DVector<f64>,
     factor: DMatrix<f64>,
@@ -260,6 +271,9 @@ pub struct IkWorkspace {
     step: Vec<f64>,
     free: Vec<usize>,
     moving: Vec<bool>,
+    bounded: Vec<bool>,
+    /// Each degree of freedom's motion-subspace column in ground at the current pose.
+    twists: Vec<Motion>,
     svd: DMatrix<f64>,
     singular_values: Vec<f64>,
     violations: Vec<RangeViolation>,
@@ -284,7 +298,6 @@ impl IkWorkspace {
             errors: vec![0.0; n_targets],
             errors_trial: vec![0.0; n_targets],
             jacobian: DMatrix::zeros(m, nv),
-            full: DMatrix::zeros(6, nv),
             normal: DMatrix::zeros(nv, nv),
             gradient: DVector::zeros(nv),
             factor: DMatrix::zeros(nv, nv),
@@ -292,6 +305,8 @@ impl IkWorkspace {
             step: vec![0.0; nv],
             free: Vec::with_capacity(nv),
             moving: vec![false; nv],
+            bounded: vec![true; model.coordinates().len()],
+            twists: vec![Motion::zero(); nv],
             svd: DMatrix::zeros(m, nv),
             singular_values: vec![0.0; nv],
             violations: Vec::with_capacity(model.coordinates().len()),
@@ -303,6 +318,21 @@ impl IkWorkspace {
         self.max_targets
     }
 
+    /// Which coordinates the solves keep inside their ranges (len: the model's coordinates, in
+    /// coordinate order); every one until this is called. OpenSim's IK bounds only its clamped
+    /// coordinates. Errors when the length is not the number of coordinates.
+    pub fn set_bounded(&mut self, bounded: &[bool]) -> Result<(), KinematicsError> {
+        if bounded.len() != self.bounded.len() {
+            return Err(KinematicsError::WrongLength {
+                what: "bounded coordinates",
+                expected: self.bounded.len(),
+                found: bounded.len(),
+            });
+        }
+        self.bounded.copy_from_slice(bounded);
+        Ok(())
+    }
+
     /// Kinematics buffers at the last solve's result: body poses for drawing or marker positions.
     pub fn data(&self) -> &Data {
         &self.data
@@ -312,7 +342,7 @@ impl IkWorkspace {
 /// Solves for the configuration that brings `targets` closest in the weighted least-squares sense
 /// (minimizes `½ Σ wᵢ |eᵢ|²`),
 /// starting from `q_start` (len nq; the warm start, e.g. the previous frame). Locked coordinates keep
-/// their `q_start` values; the others are kept inside their ranges. Returns the report, whose `q`
+/// their `q_start` values; the bounded others are kept inside their ranges. Returns the report, whose `q`
 /// (len nq, rad and m) and slices live in `workspace`; allocates nothing.
 ///
 /// Errors when sizes do not match the workspace, more targets are given than it was made for, an
@@ -366,7 +396,7 @@ pub fn inverse_kinematics<'w>(
         ws.moving[k] = !c.locked && n > 0;
     }
     ws.q.copy_from_slice(q_start);
-    project(model, &ws.moving, &mut ws.q);
+    project(model, &ws.moving, &ws.bounded, &mut ws.q);
 
     let mut cost = evaluate(
         model,
@@ -376,7 +406,9 @@ pub fn inverse_kinematics<'w>(
         &mut ws.residual,
         &mut ws.errors[..n],
     )?;
-    fill_jacobian(model, ws, targets)?;
+    fill_jacobian(model, ws, targets);
+    // Whether `data` and the Jacobian are at `ws.q` (not at a rejected trial).
+    let mut at_q = true;
 
     let mut lambda = f64::NAN;
     let mut nu = 2.0;
@@ -398,7 +430,7 @@ pub fn inverse_kinematics<'w>(
                 continue;
             }
             let g = ws.gradient[k];
-            if let Some(qi) = c.q_index {
+            if let (true, Some(qi)) = (ws.bounded[k], c.q_index) {
                 let at_lower = ws.q[qi] <= c.range[0] && g < 0.0;
                 let at_upper = ws.q[qi] >= c.range[1] && g > 0.0;
                 if at_lower || at_upper {
@@ -442,7 +474,7 @@ pub fn inverse_kinematics<'w>(
                 .map(|&k| ws.step[k] * (lambda * ws.step[k] + ws.gradient[k]))
                 .sum::<f64>();
         model.integrate(&ws.q, &ws.step, 1.0, &mut ws.q_trial);
-        project(model, &ws.moving, &mut ws.q_trial);
+        project(model, &ws.moving, &ws.bounded, &mut ws.q_trial);
         let trial_cost = evaluate(
             model,
             &mut ws.data,
@@ -451,7 +483,8 @@ pub fn inverse_kinematics<'w>(
             &mut ws.residual_trial,
             &mut ws.errors_trial[..n],
         )?;
-        if trial_cost < cost {
+        at_q = trial_cost < cost;
+        if at_q {
             let rho = if predicted > 0.0 {
                 (cost - trial_cost) / predicted
             } else {
@@ -462,7 +495,7 @@ pub fn inverse_kinematics<'w>(
             std::mem::swap(&mut ws.errors, &mut ws.errors_trial);
             cost = trial_cost;
             // `data` holds the accepted pose: the Jacobian there.
-            fill_jacobian(model, ws, targets)?;
+            fill_jacobian(model, ws, targets);
             lambda *= (1.0 - (2.0 * rho - 1.0).powi(3)).max(1.0 / 3.0);
             lambda = lambda.max(f64::MIN_POSITIVE);
             nu = 2.0;
@@ -471,10 +504,18 @@ pub fn inverse_kinematics<'w>(
             nu *= 2.0;
         }
     };
-    // Leave the poses and the Jacobian at the returned q.
-    forward_kinematics(model, &mut ws.data, &ws.q)?;
-    fill_jacobian(model, ws, targets)?;
-    let jacobian = analyse(model, ws, targets, settings.rank_tolerance);
+    // Leave the poses (and the Jacobian analysed) at the returned q.
+    if !at_q {
+        forward_kinematics(model, &mut ws.data, &ws.q)?;
+    }
+    let jacobian = if settings.jacobian_analysis {
+        if !at_q {
+            fill_jacobian(model, ws, targets);
+        }
+        Some(analyse(model, ws, targets, settings.rank_tolerance))
+    } else {
+        None
+    };
 
     ws.violations.clear();
     for (k, c) in model.coordinates().iter().enumerate() {
@@ -508,7 +549,7 @@ pub fn inverse_kinematics<'w>(
         max_error,
         range_violations: &ws.violations,
         jacobian,
-        singular_values: &ws.singular_values[..jacobian.task_dimension],
+        singular_values: &ws.singular_values[..jacobian.map_or(0, |j| j.task_dimension)],
     })
 }
 
@@ -576,10 +617,10 @@ fn check_target(model: &Model, index: usize, t: &IkTarget) -> Result<(), Kinemat
     Ok(())
 }
 
-/// Clamps every moving coordinate with a configuration entry into its range.
-fn project(model: &Model, moving: &[bool], q: &mut [f64]) {
+/// Clamps every moving, bounded coordinate with a configuration entry into its range.
+fn project(model: &Model, moving: &[bool], bounded: &[bool], q: &mut [f64]) {
     for (k, c) in model.coordinates().iter().enumerate() {
-        if let (true, Some(qi)) = (moving[k], c.q_index) {
+        if let (true, true, Some(qi)) = (moving[k], bounded[k], c.q_index) {
             q[qi] = q[qi].clamp(c.range[0], c.range[1]);
         }
     }
@@ -640,20 +681,22 @@ fn evaluate(
 }
 
 /// The weighted task Jacobian at the poses in `ws.data`, columns of held coordinates zero.
-fn fill_jacobian(
-    model: &Model,
-    ws: &mut IkWorkspace,
-    targets: &[IkTarget],
-) -> Result<(), KinematicsError> {
+fn fill_jacobian(model: &Model, ws: &mut IkWorkspace, targets: &[IkTarget]) {
+    for joint in model.joints() {
+        // Only joints with degrees of freedom have columns; the bodies they move are carriers,
+        // whose poses are stored.
+        for k in joint.v_range() {
+            ws.twists[k] = ws.data.body_pose[joint.child.0].act(&ws.data.motion_subspace[k]);
+        }
+    }
     ws.jacobian.fill(0.0);
     for (i, t) in targets.iter().enumerate() {
         let sw = t.weight().sqrt();
         let r = 3 * i;
-        let (body, local) = match t {
-            IkTarget::Point { body, local, .. } => (*body, *local),
-            IkTarget::PlanarAngle { body, .. } | IkTarget::Orientation { body, .. } => {
-                (*body, Vec3::zeros())
-            }
+        let body = match t {
+            IkTarget::Point { body, .. }
+            | IkTarget::PlanarAngle { body, .. }
+            | IkTarget::Orientation { body, .. } => *body,
             IkTarget::Coordinate { coordinate, .. } => {
                 // ∂q/∂v is 1 for a coordinate that is its own configuration entry.
                 let k = model.coordinate(*coordinate).v_index;
@@ -663,28 +706,33 @@ fn fill_jacobian(
                 continue;
             }
         };
-        point_jacobian_full(model, &ws.data, body, &local, &mut ws.full)?;
-        for k in 0..model.nv() {
-            if !ws.moving[k] {
-                continue;
-            }
-            match t {
-                IkTarget::Point { .. } => {
-                    for a in 0..3 {
-                        ws.jacobian[(r + a, k)] = sw * ws.full[(a, k)];
+        let p = match t {
+            IkTarget::Point { local, .. } => ws.data.body_pose(body).transform_point(local),
+            _ => Vec3::zeros(),
+        };
+        let mut b = body;
+        while let Some(joint) = model.parent_joint(b) {
+            for k in joint.v_range().filter(|&k| ws.moving[k]) {
+                let twist = &ws.twists[k];
+                match t {
+                    IkTarget::Point { .. } => {
+                        let v = twist.linear + twist.angular.cross(&p);
+                        for a in 0..3 {
+                            ws.jacobian[(r + a, k)] = sw * v[a];
+                        }
                     }
-                }
-                IkTarget::PlanarAngle { .. } => ws.jacobian[(r, k)] = sw * ws.full[(5, k)],
-                IkTarget::Orientation { .. } => {
-                    for a in 0..3 {
-                        ws.jacobian[(r + a, k)] = sw * ws.full[(3 + a, k)];
+                    IkTarget::PlanarAngle { .. } => ws.jacobian[(r, k)] = sw * twist.angular.z,
+                    IkTarget::Orientation { .. } => {
+                        for a in 0..3 {
+                            ws.jacobian[(r + a, k)] = sw * twist.angular[a];
+                        }
                     }
+                    IkTarget::Coordinate { .. } => {}
                 }
-                IkTarget::Coordinate { .. } => {}
             }
+            b = joint.parent;
         }
     }
-    Ok(())
 }
 
 /// Solves `(JᵀJ + λI)_FF δ_F = g_F` over the free set F by Cholesky in place; δ is zero elsewhere.
