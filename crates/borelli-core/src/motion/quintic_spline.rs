@@ -53,18 +53,24 @@ fn upper_coefficients(h: f64, [y0, d0, c0, y1, d1, c1]: [f64; 6]) -> [f64; 3] {
     ]
 }
 
-impl QuinticSpline {
-    /// The natural quintic spline through `(x[i], y[i])`; `x` strictly increasing, both finite and
-    /// of the same length, at least 3 knots.
-    pub fn interpolate(x: &[f64], y: &[f64]) -> Result<QuinticSpline, MotionError> {
+/// The natural quintic spline's equations for one set of knots, factored once: every column of
+/// a table sampled at the same times is then fitted by a forward and a back substitution
+/// ([`QuinticKnots::interpolate`]), as OpenSim fits one `GCVSpline` per coordinate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QuinticKnots {
+    x: Vec<f64>,
+    /// The band matrix after elimination: U on and above the diagonal, the multipliers below.
+    lu: Banded,
+    /// The row each elimination step swapped in.
+    pivots: Vec<usize>,
+    /// `(row, knot, c)`: the right-hand side is `b[row] = Σ c·y[knot]`.
+    rhs_terms: Vec<(usize, usize, f64)>,
+}
+
+impl QuinticKnots {
+    /// The equations for knots `x` (strictly increasing, finite, at least 3).
+    pub fn new(x: &[f64]) -> Result<QuinticKnots, MotionError> {
         let n = x.len();
-        if y.len() != n {
-            return Err(MotionError::WrongLength {
-                what: "spline ordinates",
-                expected: n,
-                found: y.len(),
-            });
-        }
         if n < 3 {
             return Err(MotionError::NotEnoughSamples {
                 what: "a quintic spline",
@@ -72,9 +78,8 @@ impl QuinticSpline {
                 found: n,
             });
         }
-        for (i, (&xi, &yi)) in x.iter().zip(y).enumerate() {
+        for (i, &xi) in x.iter().enumerate() {
             finite("spline abscissa", xi)?;
-            finite("spline ordinate", yi)?;
             if i > 0 && xi <= x[i - 1] {
                 return Err(MotionError::NotIncreasing {
                     index: i,
@@ -87,7 +92,7 @@ impl QuinticSpline {
         // so that every row is of the order of the data.
         let size = 2 * n;
         let mut band = Banded::new(size, 3, 3);
-        let mut rhs = vec![0.0; size];
+        let mut rhs_terms = Vec::with_capacity(8 * n);
         // The linear map from an interval's Hermite data to its end derivatives, column by column.
         let columns = |h: f64| -> [[f64; 4]; 6] {
             std::array::from_fn(|k| {
@@ -109,7 +114,7 @@ impl QuinticSpline {
                         let coefficient = sign * s * col[which + row_offset];
                         let knot = knots[k / 3];
                         match k % 3 {
-                            0 => rhs[row] -= coefficient * y[knot],
+                            0 => rhs_terms.push((row, knot, -coefficient)),
                             slot => band.add(row, 2 * knot + slot - 1, coefficient),
                         }
                     }
@@ -128,15 +133,58 @@ impl QuinticSpline {
                 add(i, 0, -1.0, scale);
             }
         }
-        let solution = band.solve(rhs).ok_or(MotionError::Unreachable(
+        let pivots = band.factor().ok_or(MotionError::Unreachable(
             "the quintic spline's equations are singular".to_string(),
         ))?;
-        Ok(QuinticSpline {
+        Ok(QuinticKnots {
             x: x.to_vec(),
-            y: y.to_vec(),
-            slope: solution.iter().step_by(2).copied().collect(),
-            curvature: solution.iter().skip(1).step_by(2).copied().collect(),
+            lu: band,
+            pivots,
+            rhs_terms,
         })
+    }
+
+    /// The natural quintic spline through `(x[i], y[i])` for these knots `x`; `y` finite, one
+    /// value per knot.
+    pub fn interpolate(&self, y: &[f64]) -> Result<QuinticSpline, MotionError> {
+        let n = self.x.len();
+        if y.len() != n {
+            return Err(MotionError::WrongLength {
+                what: "spline ordinates",
+                expected: n,
+                found: y.len(),
+            });
+        }
+        for &yi in y {
+            finite("spline ordinate", yi)?;
+        }
+        let mut b = vec![0.0; 2 * n];
+        for &(row, knot, c) in &self.rhs_terms {
+            b[row] += c * y[knot];
+        }
+        self.lu.solve(&self.pivots, &mut b);
+        Ok(QuinticSpline {
+            x: self.x.clone(),
+            y: y.to_vec(),
+            slope: b.iter().step_by(2).copied().collect(),
+            curvature: b.iter().skip(1).step_by(2).copied().collect(),
+        })
+    }
+}
+
+impl QuinticSpline {
+    /// The natural quintic spline through `(x[i], y[i])`; `x` strictly increasing, both finite and
+    /// of the same length, at least 3 knots. Columns sharing their knots are fitted faster by one
+    /// [`QuinticKnots`].
+    pub fn interpolate(x: &[f64], y: &[f64]) -> Result<QuinticSpline, MotionError> {
+        if y.len() != x.len() {
+            return Err(MotionError::WrongLength {
+                what: "spline ordinates",
+                expected: x.len(),
+                found: y.len(),
+            });
+        }
+        QuinticKnots::new(x)?.interpolate(y)
     }
 
     /// The knots' abscissae.
@@ -178,6 +226,7 @@ impl QuinticSpline {
 
 /// A square band matrix (`lower` sub-, `upper` super-diagonals), solved by Gaussian elimination
 /// with partial pivoting; pivoting widens the upper band to `lower + upper`.
+#[derive(Debug, Clone, PartialEq)]
 struct Banded {
     n: usize,
     lower: usize,
@@ -214,8 +263,12 @@ impl Banded {
         }
     }
 
-    fn solve(mut self, mut b: Vec<f64>) -> Option<Vec<f64>> {
+    /// LU factorization with partial pivoting in place (LAPACK's `gbtrf` layout: U on and above
+    /// the diagonal, the multipliers of each step below it); returns the pivot rows, `None` when
+    /// the matrix is singular.
+    fn factor(&mut self) -> Option<Vec<usize>> {
         let n = self.n;
+        let mut pivots = Vec::with_capacity(n);
         for k in 0..n {
             let last_row = (k + self.lower).min(n - 1);
             let pivot = (k..=last_row)
@@ -231,19 +284,33 @@ impl Banded {
                     self.rows[sa] = c;
                     self.rows[sc] = a;
                 }
-                b.swap(k, pivot);
             }
+            pivots.push(pivot);
             let diagonal = self.get(k, k);
             for row in k + 1..=last_row {
                 let factor = self.get(row, k) / diagonal;
                 if factor == 0.0 {
                     continue;
                 }
-                for col in k..=last_col {
+                for col in k + 1..=last_col {
                     let v = self.get(k, col);
                     self.add(row, col, -factor * v);
                 }
-                b[row] -= factor * b[k];
+                let s = self.slot(row, k);
+                self.rows[s] = factor;
+            }
+        }
+        Some(pivots)
+    }
+
+    /// Solves `A x = b` in place from [`Banded::factor`]'s result.
+    fn solve(&self, pivots: &[usize], b: &mut [f64]) {
+        let n = self.n;
+        for (k, &pivot) in pivots.iter().enumerate() {
+            b.swap(k, pivot);
+            let last_row = (k + self.lower).min(n - 1);
+            for row in k + 1..=last_row {
+                b[row] -= self.get(row, k) * b[k];
             }
         }
         for k in (0..n).rev() {
@@ -251,7 +318,6 @@ impl Banded {
             let sum: f64 = (k + 1..=last_col).map(|c| self.get(k, c) * b[c]).sum();
             b[k] = (b[k] - sum) / self.get(k, k);
         }
-        Some(b)
     }
 }
 
@@ -263,6 +329,29 @@ mod tests {
         (0..n)
             .map(|i| 0.1 * i as f64 + 0.013 * ((i * 7) % 5) as f64)
             .collect()
+    }
+
+    #[test]
+    fn one_factorization_fits_every_column_of_the_knots() {
+        let x = uneven_knots(30);
+        let knots = QuinticKnots::new(&x).unwrap();
+        for k in 1..4 {
+            let y: Vec<f64> = x.iter().map(|t| (k as f64 * t).cos() * t).collect();
+            let shared = knots.interpolate(&y).unwrap();
+            assert_eq!(shared, QuinticSpline::interpolate(&x, &y).unwrap());
+            for (xi, yi) in x.iter().zip(&y) {
+                assert!((shared.evaluate(*xi).0 - yi).abs() < 1e-12);
+            }
+        }
+        assert!(matches!(
+            knots.interpolate(&[1.0; 29]),
+            Err(MotionError::WrongLength { found: 29, .. })
+        ));
+        let mut bad = vec![0.0; 30];
+        bad[4] = f64::NAN;
+        assert!(knots.interpolate(&bad).is_err());
+        assert!(QuinticKnots::new(&[0.0, 1.0]).is_err());
+        assert!(QuinticKnots::new(&[0.0, 1.0, 1.0]).is_err());
     }
 
     #[test]

@@ -10,7 +10,9 @@ use std::path::{Path, PathBuf};
 use borelli_core::dynamics::rnea;
 use borelli_core::kinematics::{forward_kinematics, KinematicsError};
 use borelli_core::model::{BodyId, Data};
-use borelli_core::motion::{butterworth_lowpass, pad_mirrored, MotionError, QuinticSpline};
+use borelli_core::motion::{
+    butterworth_lowpass, pad_mirrored, MotionError, QuinticKnots, QuinticSpline,
+};
 use borelli_core::spatial::Vec3;
 use borelli_core::statics::{ExternalLoad, LoadFrame};
 
@@ -236,9 +238,9 @@ impl IdTrial {
             let mean = (times[times.len() - 1] - times[0]) / (times.len() - 1) as f64;
             if mean - dt > f64::EPSILON {
                 let resampled = resample_times(&times, dt);
+                let knots = QuinticKnots::new(&times).map_err(|e| signal("time", e))?;
                 for (column, name) in columns.iter_mut().zip(&names) {
-                    let spline =
-                        QuinticSpline::interpolate(&times, column).map_err(|e| signal(name, e))?;
+                    let spline = knots.interpolate(column).map_err(|e| signal(name, e))?;
                     *column = resampled.iter().map(|&t| spline.evaluate(t).0).collect();
                 }
                 times = resampled;
@@ -254,12 +256,11 @@ impl IdTrial {
                 }
             }
         }
+        let knots = QuinticKnots::new(&times).map_err(|e| signal("time", e))?;
         let splines = columns
             .iter()
             .zip(&names)
-            .map(|(column, name)| {
-                QuinticSpline::interpolate(&times, column).map_err(|e| signal(name, e))
-            })
+            .map(|(column, name)| knots.interpolate(column).map_err(|e| signal(name, e)))
             .collect::<Result<Vec<_>, _>>()?;
         let (first, last) = (times[0], times[times.len() - 1]);
         let (start, end) = settings.time_range.unwrap_or(recorded);

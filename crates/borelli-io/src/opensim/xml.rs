@@ -2,6 +2,7 @@
 //! `<OpenSimDocument>`, and reading an element's text as a number, flag or path, with every error
 //! placed in the file.
 
+use std::cell::OnceCell;
 use std::path::{Path, PathBuf};
 
 use roxmltree::{Document, Node};
@@ -15,6 +16,9 @@ pub(super) struct Xml<'a> {
     pub text: &'a str,
     pub origin: &'a str,
     pub document: Document<'a>,
+    /// Byte offsets at which the lines begin, found on the first [`Xml::at`]: a model with many
+    /// warnings places each by a binary search instead of counting lines from the start.
+    line_starts: OnceCell<Vec<usize>>,
 }
 
 impl<'a> Xml<'a> {
@@ -28,12 +32,24 @@ impl<'a> Xml<'a> {
             text,
             origin,
             document,
+            line_starts: OnceCell::new(),
         })
     }
 
-    /// Where `node` begins.
+    /// Where `node` begins: 1-based line and column (in characters).
     pub fn at(&self, node: Node) -> Location {
-        Location::at_offset(self.origin, self.text, node.range().start)
+        let starts = self.line_starts.get_or_init(|| {
+            std::iter::once(0)
+                .chain(self.text.match_indices('\n').map(|(i, _)| i + 1))
+                .collect()
+        });
+        let offset = node.range().start;
+        let line = starts.partition_point(|&start| start <= offset);
+        let column = self.text[starts[line - 1]..offset].chars().count() + 1;
+        Location {
+            file: self.origin.to_string(),
+            line_column: Some((line, column)),
+        }
     }
 
     /// The element `<tag>`: the root, or a child of the root `<OpenSimDocument>`.
@@ -154,4 +170,32 @@ fn text(node: Node) -> String {
 /// The folder against which the relative paths of the file at `path` resolve.
 pub(super) fn folder_of(path: &Path) -> PathBuf {
     path.parent().map(Path::to_path_buf).unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nodes_are_placed_at_the_line_and_character_column_they_begin() {
+        let text = "<a>\n  <b>é</b><c/>\n\n\t<d x=\"1\">\n</d></a>";
+        let xml = Xml::parse(text, "t.xml").unwrap();
+        let place = |tag: &str| {
+            let node = xml
+                .document
+                .descendants()
+                .find(|n| n.has_tag_name(tag))
+                .unwrap();
+            xml.at(node).line_column.unwrap()
+        };
+        assert_eq!(place("a"), (1, 1));
+        assert_eq!(place("b"), (2, 3));
+        // After the two-byte é: columns count characters.
+        assert_eq!(place("c"), (2, 11));
+        assert_eq!(place("d"), (4, 2));
+        for node in xml.document.descendants() {
+            let counted = Location::at_offset("t.xml", text, node.range().start);
+            assert_eq!(xml.at(node), counted);
+        }
+    }
 }
