@@ -7,7 +7,6 @@ use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
-use borelli_core::model::Data;
 use borelli_io::opensim::{
     read_external_loads_file, read_osim_file, read_storage_file, write_storage, IdSetupTrial,
     IdTrial, IdTrialSettings,
@@ -87,12 +86,12 @@ pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
     let frames = trial.times().len();
     let progress = progress_bar(global, "ID");
     progress.set_length(frames as u64);
-    let mut data = Data::new(&trial.osim().model);
+    let mut workspace = trial.workspace();
     let mut columns = vec![Vec::with_capacity(frames); trial.labels().len()];
     let start = Instant::now();
     for frame in 0..frames {
-        let tau = trial.solve_frame(frame, &mut data)?;
-        for (column, value) in columns.iter_mut().zip(tau) {
+        let tau = trial.solve_frame(frame, &mut workspace)?;
+        for (column, &value) in columns.iter_mut().zip(tau) {
             column.push(value);
         }
         progress.inc(1);

@@ -207,6 +207,18 @@ impl LoadData {
     /// whose time column is rounded. A time up to half a sample step beyond either end takes the
     /// end row (linear) or the end interval's cubic (spline); further out is an error.
     pub fn forces_at(&self, time: f64) -> Result<Vec<AppliedForce<'_>>, OpenSimFileError> {
+        let mut forces = Vec::with_capacity(self.forces.len());
+        self.visit_forces_at(time, |_, force| forces.push(force))?;
+        Ok(forces)
+    }
+
+    /// The forces of [`LoadData::forces_at`], each handed to `visit` with its index in file
+    /// order, without collecting them: a solve over many frames allocates nothing.
+    pub fn visit_forces_at<'a>(
+        &'a self,
+        time: f64,
+        mut visit: impl FnMut(usize, AppliedForce<'a>),
+    ) -> Result<(), OpenSimFileError> {
         let times = self.table.times();
         let (row, fraction) =
             self.table
@@ -223,19 +235,21 @@ impl LoadData {
             _ => interpolate(&columns[column], row, fraction),
         };
         let vector = |indices: [usize; 3]| Vec3::from_fn(|axis, _| value(indices[axis]));
-        Ok(self
-            .forces
-            .iter()
-            .map(|bound| AppliedForce {
-                name: &bound.force.name,
-                body: &bound.force.applied_to_body,
-                force_frame: &bound.force.force_expressed_in_body,
-                point_frame: &bound.force.point_expressed_in_body,
-                force: bound.force_columns.map_or_else(Vec3::zeros, vector),
-                point: bound.point_columns.map(vector),
-                torque: bound.torque_columns.map_or_else(Vec3::zeros, vector),
-            })
-            .collect())
+        for (index, bound) in self.forces.iter().enumerate() {
+            visit(
+                index,
+                AppliedForce {
+                    name: &bound.force.name,
+                    body: &bound.force.applied_to_body,
+                    force_frame: &bound.force.force_expressed_in_body,
+                    point_frame: &bound.force.point_expressed_in_body,
+                    force: bound.force_columns.map_or_else(Vec3::zeros, vector),
+                    point: bound.point_columns.map(vector),
+                    torque: bound.torque_columns.map_or_else(Vec3::zeros, vector),
+                },
+            );
+        }
+        Ok(())
     }
 }
 

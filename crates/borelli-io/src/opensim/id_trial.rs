@@ -92,6 +92,9 @@ pub struct IdTrial {
     /// One spline per model coordinate, in `v` order; rad or m against s.
     splines: Vec<QuinticSpline>,
     loads: Option<LoadData>,
+    /// Per force of `loads`, in file order: the bodies it acts on, its force is expressed in and
+    /// its point is expressed in, looked up by name once.
+    load_bodies: Vec<[BodyId; 3]>,
     /// The output time stamps, s.
     times: Vec<f64>,
     /// Model coordinates the coordinates file has no column for.
@@ -266,17 +269,21 @@ impl IdTrial {
         let (start, end) = settings.time_range.unwrap_or(recorded);
         let (start, end) = (start.max(first), end.min(last));
         let output = times[find_index(&times, start)..=find_index(&times, end)].to_vec();
+        let mut load_bodies = Vec::new();
         if let Some(loads) = &loads {
             for force in loads.forces_at(output[0])? {
-                for body in [force.body, force.force_frame, force.point_frame] {
-                    body_id(&osim, &force, body)?;
-                }
+                load_bodies.push([
+                    body_id(&osim, &force, force.body)?,
+                    body_id(&osim, &force, force.force_frame)?,
+                    body_id(&osim, &force, force.point_frame)?,
+                ]);
             }
         }
         Ok(IdTrial {
             osim,
             splines,
             loads,
+            load_bodies,
             times: output,
             missing,
         })
@@ -311,40 +318,79 @@ impl IdTrial {
             .collect()
     }
 
+    /// Buffers for [`IdTrial::solve_frame`]: the model's [`Data`], q, q̇, q̈ and one load per
+    /// external force.
+    pub fn workspace(&self) -> IdWorkspace {
+        let n = self.splines.len();
+        IdWorkspace {
+            data: Data::new(&self.osim.model),
+            q: vec![0.0; n],
+            v: vec![0.0; n],
+            a: vec![0.0; n],
+            loads: Vec::with_capacity(self.load_bodies.len()),
+        }
+    }
+
     /// q (rad, m), q̇ and q̈ at `time` (s) from the coordinate splines, each len nv.
     pub fn state_at(&self, time: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         let n = self.splines.len();
         let (mut q, mut v, mut a) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        for (i, spline) in self.splines.iter().enumerate() {
-            (q[i], v[i], a[i]) = spline.evaluate(time);
-        }
+        self.state_into(time, &mut q, &mut v, &mut a);
         (q, v, a)
     }
 
-    /// The generalized forces of output frame `frame` (N·m or N, len nv, `v` order), `data` a
-    /// workspace of [`IdTrial::osim`]'s model.
-    pub fn solve_frame(&self, frame: usize, data: &mut Data) -> Result<Vec<f64>, IdTrialError> {
+    /// [`IdTrial::state_at`] into buffers of len nv.
+    fn state_into(&self, time: f64, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        for (i, spline) in self.splines.iter().enumerate() {
+            (q[i], v[i], a[i]) = spline.evaluate(time);
+        }
+    }
+
+    /// The generalized forces of output frame `frame` (N·m or N, len nv, `v` order), in
+    /// `workspace` (from [`IdTrial::workspace`]); allocates nothing.
+    pub fn solve_frame<'w>(
+        &self,
+        frame: usize,
+        workspace: &'w mut IdWorkspace,
+    ) -> Result<&'w [f64], IdTrialError> {
         let time = self.times[frame];
         let dynamics = |error| IdTrialError::Dynamics { time, error };
-        let (q, v, a) = self.state_at(time);
+        let ws = workspace;
+        self.state_into(time, &mut ws.q, &mut ws.v, &mut ws.a);
         let model = &self.osim.model;
-        let mut loads = Vec::new();
         if let Some(data_loads) = &self.loads {
-            forward_kinematics(model, data, &q).map_err(dynamics)?;
-            for force in data_loads.forces_at(time)? {
-                loads.push(self.external_load(&force, data)?);
-            }
+            forward_kinematics(model, &mut ws.data, &ws.q).map_err(dynamics)?;
+            let (data, loads) = (&ws.data, &mut ws.loads);
+            data_loads.visit_forces_at(time, |index, force| {
+                let load = self.external_load(&force, self.load_bodies[index], data);
+                match loads.get_mut(index) {
+                    Some(slot) => {
+                        // The label stays: only the numbers change from frame to frame.
+                        slot.body = load.body;
+                        slot.point = load.point;
+                        slot.force = load.force;
+                        slot.torque = load.torque;
+                        slot.frame = load.frame;
+                    }
+                    None => loads.push(ExternalLoad {
+                        label: force.name.to_string(),
+                        ..load
+                    }),
+                }
+            })?;
         }
-        let tau = rnea(model, data, &q, &v, &a, &loads).map_err(dynamics)?;
-        Ok(tau.to_vec())
+        rnea(model, &mut ws.data, &ws.q, &ws.v, &ws.a, &ws.loads).map_err(dynamics)
     }
 
     /// Every output frame solved: the table OpenSim writes as `inverse_dynamics.sto`.
     pub fn solve(&self) -> Result<Table, IdTrialError> {
-        let mut data = Data::new(&self.osim.model);
+        let mut workspace = self.workspace();
         let mut columns = vec![Vec::with_capacity(self.times.len()); self.splines.len()];
         for frame in 0..self.times.len() {
-            for (column, value) in columns.iter_mut().zip(self.solve_frame(frame, &mut data)?) {
+            for (column, &value) in columns
+                .iter_mut()
+                .zip(self.solve_frame(frame, &mut workspace)?)
+            {
                 column.push(value);
             }
         }
@@ -363,17 +409,17 @@ impl IdTrial {
         )?)
     }
 
-    /// A measured force as a load on its body: the point taken into the body's frame through the
+    /// A measured force as a load on its body (`bodies`: the body, the force's frame and the
+    /// point's frame), without a label: the point taken into the body's frame through the
     /// current pose in `data` (forward kinematics done), the force and torque in ground axes or
     /// the body's.
     fn external_load(
         &self,
         force: &AppliedForce,
+        bodies: [BodyId; 3],
         data: &Data,
-    ) -> Result<ExternalLoad, IdTrialError> {
-        let body = body_id(&self.osim, force, force.body)?;
-        let frame = body_id(&self.osim, force, force.force_frame)?;
-        let point_frame = body_id(&self.osim, force, force.point_frame)?;
+    ) -> ExternalLoad {
+        let [body, frame, point_frame] = bodies;
         let pose = data.body_pose(body);
         let point = force.point.map_or_else(Vec3::zeros, |p| {
             if point_frame == body {
@@ -390,15 +436,25 @@ impl IdTrial {
             let r = data.body_pose(frame).rotation;
             (LoadFrame::World, r * force.force, r * force.torque)
         };
-        Ok(ExternalLoad {
-            label: force.name.to_string(),
+        ExternalLoad {
+            label: String::new(),
             body,
             point,
             force: f,
             torque: t,
             frame: load_frame,
-        })
+        }
     }
+}
+
+/// Every buffer one frame of [`IdTrial::solve_frame`] writes, made by [`IdTrial::workspace`].
+#[derive(Debug, Clone)]
+pub struct IdWorkspace {
+    data: Data,
+    q: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    loads: Vec<ExternalLoad>,
 }
 
 fn body_id(osim: &OsimModel, force: &AppliedForce, name: &str) -> Result<BodyId, IdTrialError> {

@@ -391,7 +391,8 @@ pub fn read_storage_str(text: &str, origin: &str) -> Result<Table, OpenSimFileEr
     let mut times = Vec::new();
     let mut columns = vec![Vec::new(); labels.len()];
     for line in lines.filter(|l| !l.text.trim().is_empty()) {
-        let mut fields = line.text.split_whitespace();
+        // Byte-wise: a row is ASCII numbers between tabs or spaces.
+        let mut fields = line.text.split_ascii_whitespace();
         let time_field = fields.next().unwrap_or(line.text);
         let time = number(&line, origin, time_field, || {
             "a time in seconds".to_string()

@@ -306,8 +306,11 @@ pub fn read_trc_str(text: &str, origin: &str) -> Result<MarkerTable, OpenSimFile
     let mut frame_numbers = Vec::new();
     let mut times = Vec::new();
     let mut positions = Vec::new();
+    // One buffer of fields for every row.
+    let mut fields: Vec<&str> = Vec::new();
     for line in lines.filter(|l| !l.text.trim().is_empty()) {
-        let fields: Vec<&str> = line.tab_fields().collect();
+        fields.clear();
+        fields.extend(line.tab_fields());
         let needed = 2 + 3 * marker_count;
         if fields.len() < needed || fields[needed..].iter().any(|f| !f.trim().is_empty()) {
             return Err(OpenSimFileError::Invalid {

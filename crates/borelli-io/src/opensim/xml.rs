@@ -39,8 +39,9 @@ impl<'a> Xml<'a> {
     /// Where `node` begins: 1-based line and column (in characters).
     pub fn at(&self, node: Node) -> Location {
         let starts = self.line_starts.get_or_init(|| {
+            let newlines = self.text.bytes().enumerate().filter(|&(_, b)| b == b'\n');
             std::iter::once(0)
-                .chain(self.text.match_indices('\n').map(|(i, _)| i + 1))
+                .chain(newlines.map(|(i, _)| i + 1))
                 .collect()
         });
         let offset = node.range().start;
