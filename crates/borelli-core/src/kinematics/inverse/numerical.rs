@@ -274,6 +274,10 @@ pub struct IkWorkspace {
     bounded: Vec<bool>,
     /// Each degree of freedom's motion-subspace column in ground at the current pose.
     twists: Vec<Motion>,
+    /// The moving degrees of freedom each target's rows depend on, target after target
+    /// (`dof_ranges[i]` indexes them): `JᵀJ` sums over these blocks only.
+    dofs: Vec<usize>,
+    dof_ranges: Vec<(usize, usize)>,
     svd: DMatrix<f64>,
     singular_values: Vec<f64>,
     violations: Vec<RangeViolation>,
@@ -307,6 +311,8 @@ impl IkWorkspace {
             moving: vec![false; nv],
             bounded: vec![true; model.coordinates().len()],
             twists: vec![Motion::zero(); nv],
+            dofs: Vec::with_capacity(n_targets * nv),
+            dof_ranges: Vec::with_capacity(n_targets),
             svd: DMatrix::zeros(m, nv),
             singular_values: vec![0.0; nv],
             violations: Vec::with_capacity(model.coordinates().len()),
@@ -420,8 +426,6 @@ pub fn inverse_kinematics<'w>(
         if iterations >= settings.max_iterations {
             break IkStatus::MaxIterations;
         }
-        ws.normal.gemm_tr(1.0, &ws.jacobian, &ws.jacobian, 0.0);
-        ws.gradient.gemv_tr(1.0, &ws.jacobian, &ws.residual, 0.0);
         // Projected active set: hold a coordinate at a bound that the gradient pushes outward.
         ws.free.clear();
         let mut largest_gradient: f64 = 0.0;
@@ -636,7 +640,7 @@ fn evaluate(
     errors: &mut [f64],
 ) -> Result<f64, KinematicsError> {
     forward_kinematics(model, data, q)?;
-    residual.fill(0.0);
+    residual.as_mut_slice().fill(0.0);
     for (i, t) in targets.iter().enumerate() {
         let sw = t.weight().sqrt();
         let r = 3 * i;
@@ -680,7 +684,10 @@ fn evaluate(
     Ok(0.5 * residual.norm_squared())
 }
 
-/// The weighted task Jacobian at the poses in `ws.data`, columns of held coordinates zero.
+/// The weighted task Jacobian at the poses in `ws.data` (columns of held coordinates zero), the
+/// lower triangle of `JᵀJ` and the gradient `Jᵀe` at the residual in `ws.residual`. A marker's rows
+/// depend only on the degrees of freedom between ground and its body, so `JᵀJ` is summed over
+/// each target's own block.
 fn fill_jacobian(model: &Model, ws: &mut IkWorkspace, targets: &[IkTarget]) {
     for joint in model.joints() {
         // Only joints with degrees of freedom have columns; the bodies they move are carriers,
@@ -689,10 +696,14 @@ fn fill_jacobian(model: &Model, ws: &mut IkWorkspace, targets: &[IkTarget]) {
             ws.twists[k] = ws.data.body_pose[joint.child.0].act(&ws.data.motion_subspace[k]);
         }
     }
-    ws.jacobian.fill(0.0);
+    // As slices: a memset, where nalgebra's fill visits every entry through its iterator.
+    ws.jacobian.as_mut_slice().fill(0.0);
+    ws.dofs.clear();
+    ws.dof_ranges.clear();
     for (i, t) in targets.iter().enumerate() {
         let sw = t.weight().sqrt();
         let r = 3 * i;
+        let first = ws.dofs.len();
         let body = match t {
             IkTarget::Point { body, .. }
             | IkTarget::PlanarAngle { body, .. }
@@ -702,7 +713,9 @@ fn fill_jacobian(model: &Model, ws: &mut IkWorkspace, targets: &[IkTarget]) {
                 let k = model.coordinate(*coordinate).v_index;
                 if ws.moving[k] {
                     ws.jacobian[(r, k)] = sw;
+                    ws.dofs.push(k);
                 }
+                ws.dof_ranges.push((first, ws.dofs.len()));
                 continue;
             }
         };
@@ -713,6 +726,7 @@ fn fill_jacobian(model: &Model, ws: &mut IkWorkspace, targets: &[IkTarget]) {
         let mut b = body;
         while let Some(joint) = model.parent_joint(b) {
             for k in joint.v_range().filter(|&k| ws.moving[k]) {
+                ws.dofs.push(k);
                 let twist = &ws.twists[k];
                 match t {
                     IkTarget::Point { .. } => {
@@ -732,10 +746,41 @@ fn fill_jacobian(model: &Model, ws: &mut IkWorkspace, targets: &[IkTarget]) {
             }
             b = joint.parent;
         }
+        ws.dof_ranges.push((first, ws.dofs.len()));
+    }
+    ws.normal.as_mut_slice().fill(0.0);
+    ws.gradient.as_mut_slice().fill(0.0);
+    // Column-major: rows `r` of column k are `j[k * m + r]`, entry (a, b) of `JᵀJ` is
+    // `normal[b * nv + a]`.
+    let (j, m, nv) = (ws.jacobian.as_slice(), ws.jacobian.nrows(), ws.nv);
+    let normal = ws.normal.as_mut_slice();
+    for (i, t) in targets.iter().enumerate() {
+        let (r, len) = (3 * i, t.rows());
+        let (first, last) = ws.dof_ranges[i];
+        // Ascending, so that the pairs b ≤ a of the lower triangle are a prefix.
+        ws.dofs[first..last].sort_unstable();
+        let dofs = &ws.dofs[first..last];
+        let residual = &ws.residual.as_slice()[r..r + len];
+        for (n, &a) in dofs.iter().enumerate() {
+            let column_a = &j[a * m + r..a * m + r + len];
+            ws.gradient[a] += dot(column_a, residual);
+            for &b in &dofs[..=n] {
+                normal[b * nv + a] += dot(column_a, &j[b * m + r..b * m + r + len]);
+            }
+        }
     }
 }
 
-/// Solves `(JᵀJ + λI)_FF δ_F = g_F` over the free set F by Cholesky in place; δ is zero elsewhere.
+/// `a · b` of a target's rows: 3 for points and orientations, 1 for angles and coordinates.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    match (a, b) {
+        ([a0, a1, a2], [b0, b1, b2]) => a0 * b0 + a1 * b1 + a2 * b2,
+        _ => a.iter().zip(b).map(|(x, y)| x * y).sum(),
+    }
+}
+
+/// Solves `(JᵀJ + λI)_FF δ_F = g_F` over the free set F by Cholesky in place (from the lower
+/// triangle of `JᵀJ`); δ is zero elsewhere.
 /// False when the matrix is not numerically positive definite.
 fn solve_damped(ws: &mut IkWorkspace, lambda: f64) -> bool {
     let f = ws.free.len();
