@@ -305,18 +305,24 @@ impl Banded {
 
     /// Solves `A x = b` in place from [`Banded::factor`]'s result.
     fn solve(&self, pivots: &[usize], b: &mut [f64]) {
+        // Every entry read lies inside the band: its slot directly, without `get`'s test.
         let n = self.n;
         for (k, &pivot) in pivots.iter().enumerate() {
             b.swap(k, pivot);
             let last_row = (k + self.lower).min(n - 1);
             for row in k + 1..=last_row {
-                b[row] -= self.get(row, k) * b[k];
+                b[row] -= self.rows[self.slot(row, k)] * b[k];
             }
         }
         for k in (0..n).rev() {
             let last_col = (k + self.width - self.lower - 1).min(n - 1);
-            let sum: f64 = (k + 1..=last_col).map(|c| self.get(k, c) * b[c]).sum();
-            b[k] = (b[k] - sum) / self.get(k, k);
+            let row = &self.rows[self.slot(k, k)..=self.slot(k, last_col)];
+            let sum: f64 = row[1..]
+                .iter()
+                .zip(&b[k + 1..=last_col])
+                .map(|(u, x)| u * x)
+                .sum();
+            b[k] = (b[k] - sum) / row[0];
         }
     }
 }

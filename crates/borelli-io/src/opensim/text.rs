@@ -89,19 +89,63 @@ pub(super) fn found(field: &str) -> String {
 }
 
 /// `field` (trimmed) read as a number, or an error placing it on `line` and saying what it was
-/// expected to be.
+/// expected to be. Parsed by `fast-float2` (Lemire's algorithm, the same correctly rounded
+/// values and syntax as `str::parse::<f64>`, with less work per digit): data tables are mostly
+/// numbers.
 pub(super) fn number(
     line: &Line,
     origin: &str,
     field: &str,
     expected: impl FnOnce() -> String,
 ) -> Result<f64, OpenSimFileError> {
-    field
-        .trim()
-        .parse::<f64>()
-        .map_err(|_| OpenSimFileError::Invalid {
-            at: line.at(origin, field),
-            expected: expected(),
-            found: found(field),
-        })
+    fast_float2::parse::<f64, _>(field.trim()).map_err(|_| OpenSimFileError::Invalid {
+        at: line.at(origin, field),
+        expected: expected(),
+        found: found(field),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_read_as_the_standard_parser_reads_them() {
+        let line = Line {
+            number: 7,
+            text: "",
+        };
+        for field in [
+            "0",
+            "-0",
+            "101.5119767",
+            " 0.37898285\t",
+            "-7.46931508",
+            "1e-5",
+            "1E+3",
+            "+.5",
+            "5.",
+            "-1.23456789012345678e-300",
+            "2.2250738585072011e-308",
+            "1.7976931348623157e308",
+            "inf",
+            "-infinity",
+            "NaN",
+            "0.1000000000000000055511151231257827",
+        ] {
+            let ours = number(&line, "t.sto", field, String::new).unwrap();
+            let std: f64 = field.trim().parse().unwrap();
+            assert!(
+                ours.to_bits() == std.to_bits() || (ours.is_nan() && std.is_nan()),
+                "{field}: {ours} vs {std}"
+            );
+        }
+        for field in ["", "1.2.3", "1e", "abc", "1,5", "0x10", "--1"] {
+            assert!(field.trim().parse::<f64>().is_err());
+            assert!(
+                number(&line, "t.sto", field, String::new).is_err(),
+                "{field}"
+            );
+        }
+    }
 }
