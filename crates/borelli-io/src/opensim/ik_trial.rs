@@ -83,9 +83,9 @@ pub struct IkTrial {
 ///
 /// OpenSim's assembler hands `accuracy` to its L-BFGS optimizer as the gradient test
 /// `|∇f| ≤ accuracy · max(1, |q|)` (Nocedal's `lbfgs`). On the gait2354 walk, where lumbar
-/// rotation hardly changes the marker error, stopping Levenberg–Marquardt at that gradient leaves
-/// it 0.8° from the minimum, while OpenSim's line searches end within 0.12° of it; the step test
-/// stays within 0.001° of the fully converged motion.
+/// rotation hardly changes the marker error, stopping Levenberg–Marquardt at a gradient of 1e-5
+/// leaves it up to 0.8° from OpenSim's motion, whose line searches end within 0.12° of the
+/// minimum; the step test stays within 0.001° of the fully converged motion.
 pub fn ik_tool_settings(accuracy: f64) -> IkSettings {
     IkSettings {
         step_tolerance: accuracy,
