@@ -34,8 +34,9 @@ use crate::output::{json_num, num, progress_bar, write_atomic, GlobalArgs, Repor
 /// (every branch: elbow down and elbow up); other models numerically from --start.
 ///
 /// With --setup or --markers, a marker trial: every frame solved as OpenSim's IK tool solves it
-/// (weighted mean squared marker error plus coordinate tasks, ranges as bounds, locked coordinates
-/// held, each frame from the previous), written as a .mot in degrees with a marker-errors .sto.
+/// (weighted mean squared marker error plus coordinate tasks, the ranges of clamped coordinates as
+/// bounds, locked coordinates held, each frame from the previous and solved to the setup's
+/// accuracy), written as a .mot in degrees with a marker-errors .sto.
 #[derive(Debug, Args)]
 #[command(after_help = "Examples:
   borelli ik notesbook-arm --target hand_tip=0.085,-0.426 --orientation hand=0
