@@ -35,9 +35,8 @@ fn model_info_of_arm26_lists_its_coordinates_and_the_surfaces_its_muscles_wrap_o
         tri_long["wraps"],
         serde_json::json!(["TRI", "TRIlonghh", "TRIlongglen"])
     );
-    // The wraps are read: the one warning left names the unclamped coordinates.
-    assert_eq!(stderr.matches("warning: ").count(), 1, "{stderr}");
-    assert!(stderr.contains("not clamped"), "{stderr}");
+    // The wraps are read and only clamped coordinates are bounded: arm26 loads without a warning.
+    assert_eq!(stderr.matches("warning: ").count(), 0, "{stderr}");
 
     let table = Command::new(env!("CARGO_BIN_EXE_borelli"))
         .args(["model", "info", &path])

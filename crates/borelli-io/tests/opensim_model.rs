@@ -151,8 +151,8 @@ fn arm26_reads_its_four_wrap_surfaces_and_seven_path_wraps() {
     assert_eq!(wraps("BIClong")[0].range, Some([1, 2]));
     assert_eq!(wraps("BIClong")[0].method, WrapMethod::Hybrid);
     assert_eq!(wraps("TRIlat")[0].range, None);
-    // Only the one naming the unclamped coordinates is left.
-    assert_eq!(arm.warnings.len(), 1, "{:?}", arm.warnings);
+    // Everything in arm26 is represented: it loads without a warning.
+    assert!(arm.warnings.is_empty(), "{:?}", arm.warnings);
     assert_eq!(count(&arm, "Wrap") + count(&arm, "PathWrap"), 0);
 }
 
@@ -225,11 +225,11 @@ fn gait2354_reads_its_twelve_conditional_and_four_moving_path_points() {
     assert_eq!(model.point(med_gas.path[1].point).name, "med_gas_r-P2");
     assert_eq!(model.coordinate(coordinate).name, "knee_angle_r");
     assert_eq!(range, [-0.785398, 0.174533]);
-    // No path point is left out or frozen any more: the one warning left is not about paths.
+    // No path point is left out or frozen: gait2354 loads without a warning.
     assert_eq!(count(&gait, "ConditionalPathPoint"), 0);
     assert_eq!(count(&gait, "MovingPathPoint"), 0);
     assert_eq!(count(&gait, "Wrap"), 0);
-    assert_eq!(gait.warnings.len(), 1, "{:?}", gait.warnings);
+    assert!(gait.warnings.is_empty(), "{:?}", gait.warnings);
 }
 
 /// The knee's translations are splines of its angle (gait2354's `knee_r` spatial transform):
@@ -388,7 +388,7 @@ fn pin_slider_and_offset_frames_turn_and_move_as_opensim_says() {
 <MarkerSet><objects><Marker name="tip"><socket_parent_frame>/bodyset/b</socket_parent_frame><location>0.5 0 0</location></Marker></objects></MarkerSet>
 </Model></OpenSimDocument>"#;
     let osim = read_osim_str(text, "m.osim").unwrap();
-    assert!(osim.warnings.len() == 1, "{:?}", osim.warnings);
+    assert!(osim.warnings.is_empty(), "{:?}", osim.warnings);
     let model = &osim.model;
     assert_eq!(model.gravity().z, -9.8);
     assert!(model.coordinates()[1].locked);
