@@ -8,8 +8,9 @@ use std::sync::OnceLock;
 
 use approx::assert_relative_eq;
 use borelli_core::kinematics::{forward_kinematics, point_position};
-use borelli_core::model::{Data, PointKind};
+use borelli_core::model::{Data, PathPointKind, PointKind, Quadrant, WrapMethod, WrapShape};
 use borelli_core::muscle::{CurveSet, TendonModel};
+use borelli_core::spatial::Vec3;
 use borelli_io::opensim::{
     read_ik_setup_file, read_osim_file, read_osim_str, read_storage_file, read_trc_file,
     MotionType, OpenSimFileError, OsimModel, OsimMuscleKind,
@@ -88,37 +89,71 @@ fn arm26_has_three_bodies_two_coordinates_and_six_thelen_muscles_with_the_files_
     assert_eq!(curves.lengthening_plateau, 1.8);
     let tri_model = &model.muscles()[model.muscle_id("TRIlong").unwrap().0];
     assert_eq!(tri_model.capacity.max_isometric_force, Some(798.52));
-    assert_eq!(model.point(tri_model.path[0]).name, "TRIlong-P1");
+    assert_eq!(model.point(tri_model.path[0].point).name, "TRIlong-P1");
     assert_eq!(
-        model.point(tri_model.path[0]).kind,
+        model.point(tri_model.path[0].point).kind,
         PointKind::MuscleAttachment
     );
 }
 
 #[test]
-fn arm26_warnings_name_its_four_wrap_surfaces_and_seven_path_wraps() {
+fn arm26_reads_its_four_wrap_surfaces_and_seven_path_wraps() {
     let Some(arm) = arm26() else { return };
-    for warning in &arm.warnings {
-        eprintln!("{warning}");
-    }
-    assert_eq!(count(&arm, "Wrap"), 4);
-    for name in ["TRIlongglen", "TRIlonghh", "BIClonghh", "TRI"] {
-        assert!(
-            arm.warnings
-                .iter()
-                .any(|w| w.component.ends_with(&format!("'{name}'"))),
-            "{name}"
-        );
-    }
-    assert_eq!(count(&arm, "PathWrap"), 7);
-    assert!(arm
-        .warnings
+    let model = &arm.model;
+    let names: Vec<&str> = model
+        .wrap_objects()
         .iter()
-        .any(|w| w.component.starts_with("PathWrap")
-            && w.message.contains("'BIClong' wraps over 'BIClonghh'")));
-    // Plus the one naming the unclamped coordinates.
-    assert_eq!(arm.warnings.len(), 12);
-    assert!(arm.warnings.iter().all(|w| w.at.line_column.is_some()));
+        .map(|w| w.name.as_str())
+        .collect();
+    assert_eq!(names, ["TRIlongglen", "TRIlonghh", "BIClonghh", "TRI"]);
+    let tri = model.wrap_object(model.wrap_object_id("TRI").unwrap());
+    assert_eq!(model.body(tri.body).name, "r_humerus");
+    assert_eq!(
+        tri.shape,
+        WrapShape::Cylinder {
+            radius: 0.016,
+            length: 0.05
+        }
+    );
+    assert_eq!(tri.quadrant, Quadrant::All);
+    assert_eq!(tri.pose.translation, Vec3::new(0.0028, -0.2919, -0.0069));
+    // xyz_body_rotation −0.14015 −0.00628319 0.154985: R = Rx Ry Rz, so R[0][2] = sin θy.
+    assert_relative_eq!(
+        tri.pose.rotation[(0, 2)],
+        (-0.00628319f64).sin(),
+        epsilon = 1e-15
+    );
+    let bic = model.wrap_object(model.wrap_object_id("BIClonghh").unwrap());
+    assert_eq!(
+        bic.shape,
+        WrapShape::Ellipsoid {
+            semi_axes: Vec3::new(0.025, 0.02, 0.02)
+        }
+    );
+    assert_eq!(bic.quadrant, Quadrant::Negative(1));
+    let glen = model.wrap_object(model.wrap_object_id("TRIlongglen").unwrap());
+    assert_eq!(
+        (model.body(glen.body).name.as_str(), glen.quadrant),
+        ("base", Quadrant::Positive(0))
+    );
+
+    let wraps = |name: &str| model.muscle(model.muscle_id(name).unwrap()).wraps.clone();
+    let total: usize = model.muscles().iter().map(|m| m.wraps.len()).sum();
+    assert_eq!(total, 7);
+    let over = |name: &str| -> Vec<String> {
+        wraps(name)
+            .iter()
+            .map(|w| model.wrap_object(w.wrap_object).name.clone())
+            .collect()
+    };
+    assert_eq!(over("TRIlong"), ["TRI", "TRIlonghh", "TRIlongglen"]);
+    // BIClong's range "2 3" (1-based) is its second and third points.
+    assert_eq!(wraps("BIClong")[0].range, Some([1, 2]));
+    assert_eq!(wraps("BIClong")[0].method, WrapMethod::Hybrid);
+    assert_eq!(wraps("TRIlat")[0].range, None);
+    // Everything in arm26 is represented: it loads without a warning.
+    assert!(arm.warnings.is_empty(), "{:?}", arm.warnings);
+    assert_eq!(count(&arm, "Wrap") + count(&arm, "PathWrap"), 0);
 }
 
 #[test]
@@ -152,39 +187,49 @@ fn gait2354_has_23_coordinates_54_muscles_39_markers_and_weighs_72_6_kg() {
     assert_eq!(motion("pelvis_tx"), MotionType::Translational);
     let med_gas = gait.muscles.iter().find(|m| m.name == "med_gas_r").unwrap();
     assert_eq!(med_gas.parameters.max_isometric_force, 2500.0);
-    // The conditional P2 is left out: origin P1 on the femur, insertion P3 on the calcaneus.
+    // Origin P1 on the femur, the conditional P2, insertion P3 on the calcaneus.
     assert_eq!(
         model.muscles()[model.muscle_id("med_gas_r").unwrap().0]
             .path
             .len(),
-        2
+        3
     );
 }
 
+// The file writes the range −45° to 10° rounded to 6 decimals.
+#[allow(clippy::approx_constant)]
 #[test]
-fn gait2354_warnings_name_its_twelve_conditional_and_four_moving_path_points() {
+fn gait2354_reads_its_twelve_conditional_and_four_moving_path_points() {
     let Some(gait) = gait2354() else { return };
-    assert_eq!(count(&gait, "ConditionalPathPoint"), 12);
-    assert_eq!(count(&gait, "MovingPathPoint"), 4);
-    assert_eq!(count(&gait, "Wrap"), 0);
-    let names = |kind: &str| -> Vec<String> {
-        gait.warnings
+    let model = &gait.model;
+    let kinds = |conditional: bool| -> Vec<String> {
+        model
+            .muscles()
             .iter()
-            .filter(|w| w.component.starts_with(kind))
-            .map(|w| w.component.clone())
+            .flat_map(|m| &m.path)
+            .filter(|p| match p.kind {
+                PathPointKind::Conditional { .. } => conditional,
+                PathPointKind::Moving { .. } => !conditional,
+                PathPointKind::Fixed => false,
+            })
+            .map(|p| model.point(p.point).name.clone())
             .collect()
     };
-    assert!(names("ConditionalPathPoint").contains(&"ConditionalPathPoint 'med_gas_r-P2'".into()));
-    assert!(names("MovingPathPoint").contains(&"MovingPathPoint 'rect_fem_r-P3'".into()));
-    let conditional = gait
-        .warnings
-        .iter()
-        .find(|w| w.component == "ConditionalPathPoint 'med_gas_r-P2'")
-        .unwrap();
-    assert!(conditional
-        .message
-        .contains("/jointset/knee_r/knee_angle_r"));
-    assert_eq!(gait.warnings.len(), 12 + 4 + 1);
+    assert_eq!(kinds(true).len(), 12);
+    assert_eq!(kinds(false).len(), 4);
+    assert!(kinds(false).contains(&"rect_fem_r-P3".to_string()));
+    let med_gas = &model.muscles()[model.muscle_id("med_gas_r").unwrap().0];
+    let PathPointKind::Conditional { coordinate, range } = med_gas.path[1].kind else {
+        panic!("med_gas_r-P2 is not conditional: {:?}", med_gas.path[1]);
+    };
+    assert_eq!(model.point(med_gas.path[1].point).name, "med_gas_r-P2");
+    assert_eq!(model.coordinate(coordinate).name, "knee_angle_r");
+    assert_eq!(range, [-0.785398, 0.174533]);
+    // No path point is left out or frozen: gait2354 loads without a warning.
+    assert_eq!(count(&gait, "ConditionalPathPoint"), 0);
+    assert_eq!(count(&gait, "MovingPathPoint"), 0);
+    assert_eq!(count(&gait, "Wrap"), 0);
+    assert!(gait.warnings.is_empty(), "{:?}", gait.warnings);
 }
 
 /// The knee's translations are splines of its angle (gait2354's `knee_r` spatial transform):
@@ -343,7 +388,7 @@ fn pin_slider_and_offset_frames_turn_and_move_as_opensim_says() {
 <MarkerSet><objects><Marker name="tip"><socket_parent_frame>/bodyset/b</socket_parent_frame><location>0.5 0 0</location></Marker></objects></MarkerSet>
 </Model></OpenSimDocument>"#;
     let osim = read_osim_str(text, "m.osim").unwrap();
-    assert!(osim.warnings.len() == 1, "{:?}", osim.warnings);
+    assert!(osim.warnings.is_empty(), "{:?}", osim.warnings);
     let model = &osim.model;
     assert_eq!(model.gravity().z, -9.8);
     assert!(model.coordinates()[1].locked);

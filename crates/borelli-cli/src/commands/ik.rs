@@ -1,8 +1,8 @@
 //! `borelli ik`: inverse pose kinematics: every closed-form branch of a planar 2R/3R chain, or the
 //! numerical (Levenberg–Marquardt) solution for any model (NotesBook §4.2.2); and marker trials
-//! (`.trc`) solved frame by frame as OpenSim's IK tool solves them, from its setup file or flags.
+//! (`.trc` or `.c3d`) solved frame by frame as OpenSim's IK tool solves them, from its setup file
+//! or flags.
 
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -15,16 +15,16 @@ use borelli_core::kinematics::KinematicsError;
 use borelli_core::model::{BodyId, Data, Model, PointId, RangeViolation};
 use borelli_core::spatial::Vec3;
 use borelli_io::opensim::{
-    marker_tasks_for_all, read_ik_setup_file, read_osim_file, read_trc_file, solve_ik_setup,
-    solve_ik_trial, write_storage, IkTrial, IkTrialTasks, OsimModel,
+    ik_tool_settings, marker_tasks_for_all, read_ik_setup_file, read_marker_file, read_osim_file,
+    solve_ik_setup, solve_ik_trial, write_storage, IkTrial, IkTrialTasks, OsimModel,
 };
 use clap::{Args, ValueEnum};
-use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Map, Value};
 
+use crate::c3d_arg::C3dArgs;
 use crate::coordinates::{self, to_user, unit};
 use crate::model_arg::{names, ModelArgs};
-use crate::output::{json_num, num, write_atomic, GlobalArgs, Report, Table};
+use crate::output::{json_num, num, progress_bar, write_atomic, GlobalArgs, Report, Table};
 
 /// Inverse pose kinematics: the coordinates that put a point at a target (and a segment at an
 /// angle), with every solution branch, its admissibility against the joint ranges, its residual and
@@ -34,8 +34,9 @@ use crate::output::{json_num, num, write_atomic, GlobalArgs, Report, Table};
 /// (every branch: elbow down and elbow up); other models numerically from --start.
 ///
 /// With --setup or --markers, a marker trial: every frame solved as OpenSim's IK tool solves it
-/// (weighted mean squared marker error plus coordinate tasks, ranges as bounds, locked coordinates
-/// held, each frame from the previous), written as a .mot in degrees with a marker-errors .sto.
+/// (weighted mean squared marker error plus coordinate tasks, the ranges of clamped coordinates as
+/// bounds, locked coordinates held, each frame from the previous and solved to the setup's
+/// accuracy), written as a .mot in degrees with a marker-errors .sto.
 #[derive(Debug, Args)]
 #[command(after_help = "Examples:
   borelli ik notesbook-arm --target hand_tip=0.085,-0.426 --orientation hand=0
@@ -55,10 +56,11 @@ pub struct IkArgs {
     /// relative to the setup's folder) and write its output_motion_file, or --output. MODEL is not used.
     #[arg(long, value_name = "FILE.xml", conflicts_with_all = ["targets", "markers"])]
     pub setup: Option<PathBuf>,
-    /// A marker trial (.trc) to solve on MODEL (an .osim), every marker the model also has at weight 1.
+    /// A marker trial (.trc or .c3d) to solve on MODEL (an .osim), every marker the model also has
+    /// at weight 1.
     #[arg(
         long,
-        value_name = "FILE.trc",
+        value_name = "FILE.trc|FILE.c3d",
         conflicts_with = "targets",
         requires = "output"
     )]
@@ -82,6 +84,8 @@ pub struct IkArgs {
     /// Starting guess of the numerical solution: COORD=VALUE (degrees or metres); others at their defaults.
     #[arg(long, value_name = "COORD=VALUE", value_parser = coordinates::parse_set)]
     pub start: Vec<(String, f64)>,
+    #[command(flatten)]
+    pub c3d: C3dArgs,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -154,7 +158,7 @@ fn find_body(model: &Model, name: &str) -> Result<BodyId> {
 
 pub fn run(args: &IkArgs, global: &GlobalArgs) -> Result<()> {
     if let Some(setup) = &args.setup {
-        return run_setup(setup, args.output.as_deref(), global);
+        return run_setup(setup, args.output.as_deref(), &args.c3d, global);
     }
     if let Some(markers) = &args.markers {
         return run_markers(markers, args, global);
@@ -395,6 +399,10 @@ fn numerical_report(
 ) -> Result<Report> {
     let mut ws = IkWorkspace::new(model, targets.len());
     let r = inverse_kinematics(model, &mut ws, targets, start, &IkSettings::default())?;
+    // The default settings ask for the final Jacobian's analysis.
+    let jacobian = r
+        .jacobian
+        .context("the solve did not analyse its final Jacobian")?;
     let status = match r.status {
         IkStatus::Reached => "reached",
         IkStatus::Stationary => "stationary (targets not all reached)",
@@ -412,10 +420,10 @@ fn numerical_report(
     summary.push(vec!["rms error".into(), format!("{:.2e}", r.rms_error)]);
     summary.push(vec!["max error".into(), format!("{:.2e}", r.max_error)]);
     summary.push(vec!["admissible".into(), violations.is_empty().to_string()]);
-    summary.push(vec!["singular".into(), r.jacobian.singular.to_string()]);
+    summary.push(vec!["singular".into(), jacobian.singular.to_string()]);
     summary.push(vec![
         "condition number".into(),
-        num(r.jacobian.condition_number, 2),
+        num(jacobian.condition_number, 2),
     ]);
     if !violations.is_empty() {
         summary.notes.push(format!(
@@ -450,8 +458,8 @@ fn numerical_report(
         "iterations": r.iterations,
         "rms_error": json_num(r.rms_error),
         "max_error": json_num(r.max_error),
-        "singular": r.jacobian.singular,
-        "condition_number": json_num(r.jacobian.condition_number),
+        "singular": jacobian.singular,
+        "condition_number": json_num(jacobian.condition_number),
     });
     Ok(Report {
         json: json!({
@@ -466,7 +474,12 @@ fn numerical_report(
 }
 
 /// `--setup`: the setup's trial, written where the setup says or to `output`.
-fn run_setup(setup_path: &Path, output: Option<&Path>, global: &GlobalArgs) -> Result<()> {
+fn run_setup(
+    setup_path: &Path,
+    output: Option<&Path>,
+    c3d: &C3dArgs,
+    global: &GlobalArgs,
+) -> Result<()> {
     let setup = read_ik_setup_file(setup_path)?;
     let motion_path = output
         .map(Path::to_path_buf)
@@ -481,12 +494,17 @@ fn run_setup(setup_path: &Path, output: Option<&Path>, global: &GlobalArgs) -> R
         &motion_path,
         &format!("{}_ik_marker_errors.sto", setup.name),
     );
-    let bar = progress_bar(global);
+    let bar = progress_bar(global, "IK");
     let started = Instant::now();
-    let run = solve_ik_setup(&setup, &IkSettings::default(), |done, total| {
-        bar.set_length(total as u64);
-        bar.set_position(done as u64);
-    })?;
+    let run = solve_ik_setup(
+        &setup,
+        &ik_tool_settings(setup.accuracy),
+        &c3d.settings(),
+        |done, total| {
+            bar.set_length(total as u64);
+            bar.set_position(done as u64);
+        },
+    )?;
     let elapsed = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
     warn_model(&run.model, global);
@@ -514,7 +532,7 @@ fn run_markers(markers_path: &Path, args: &IkArgs, global: &GlobalArgs) -> Resul
     }
     let model = read_osim_file(model_path)?;
     warn_model(&model, global);
-    let markers = read_trc_file(markers_path)?;
+    let markers = read_marker_file(markers_path, &args.c3d.settings())?;
     let mut tasks = IkTrialTasks {
         markers: marker_tasks_for_all(&model, &markers),
         time_range: args.time_range.as_deref().map(|r| (r[0], r[1])),
@@ -542,13 +560,14 @@ fn run_markers(markers_path: &Path, args: &IkArgs, global: &GlobalArgs) -> Resul
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default();
     let errors_path = beside(&motion_path, &format!("{stem}_marker_errors.sto"));
-    let bar = progress_bar(global);
+    let bar = progress_bar(global, "IK");
     let started = Instant::now();
     let trial = solve_ik_trial(
         &model,
         &markers,
         &tasks,
-        &IkSettings::default(),
+        // OpenSim's default accuracy.
+        &ik_tool_settings(1e-5),
         |done, total| {
             bar.set_length(total as u64);
             bar.set_position(done as u64);
@@ -581,19 +600,6 @@ fn warn_model(model: &OsimModel, global: &GlobalArgs) {
             model.model.name()
         ));
     }
-}
-
-/// A bar on stderr while frames are solved, only when stderr is a terminal and notes are wanted.
-fn progress_bar(global: &GlobalArgs) -> ProgressBar {
-    if global.quiet || !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(0);
-    bar.set_style(
-        ProgressStyle::with_template("IK {bar:40} {pos}/{len} frames, {eta} left")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    bar
 }
 
 /// Writes the motion and the marker errors, and prints the summary.

@@ -9,6 +9,7 @@ mod mobility;
 mod muscle;
 mod points;
 mod singularity;
+pub mod wrap;
 
 pub use error::KinematicsError;
 pub use forward::{
@@ -19,7 +20,9 @@ pub use mobility::{
     grubler, kutzbach, mobility, planar_mobility, spatial_mobility, Mobility, MobilityFormula,
 };
 pub use muscle::{
-    moment_arm_geometric, moment_arms, muscle_angle, muscle_length, muscle_line_of_action,
+    active_path_points, compute_muscle_path, moment_arm_geometric, moment_arms, muscle_angle,
+    muscle_length, muscle_line_of_action, muscle_path, path_point_position, MusclePath,
+    PathPosition, PathVertexPosition, PathWorkspace, VertexSource,
 };
 pub use points::{
     body_angular_velocity, centre_of_mass_acceleration, centre_of_mass_position,

@@ -3,9 +3,11 @@ use std::collections::HashMap;
 use super::error::ModelError;
 use super::joint::JointKind;
 use super::model::{
-    Body, BodyId, Coordinate, CoordinateId, CoordinateKind, Joint, JointId, Model, Muscle,
-    MuscleCapacity, MuscleId, Point, PointId, PointKind,
+    Body, BodyId, Coordinate, CoordinateId, CoordinateKind, Joint, JointId, LocationFunction,
+    Model, MovingLocation, Muscle, MuscleCapacity, MuscleId, PathPoint, PathPointKind, Point,
+    PointId, PointKind, WrapObjectId,
 };
+use super::wrap::{PathWrap, Quadrant, WrapMethod, WrapObject, WrapShape, MAX_PATH_WRAPS};
 use crate::spatial::{Mat3, Transform, Vec3};
 
 /// Name of the fixed root body every model has.
@@ -134,25 +136,86 @@ pub struct PointSpec {
     pub kind: PointKind,
 }
 
+/// A point of a muscle path by name: the named point and how it takes part, its coordinates
+/// named too.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathPointSpec {
+    /// Point name.
+    pub point: String,
+    /// Fixed, conditional or moving.
+    pub kind: PathPointKind<String>,
+}
+
+impl PathPointSpec {
+    /// A point fixed on its body.
+    pub fn fixed(point: impl Into<String>) -> Self {
+        PathPointSpec {
+            point: point.into(),
+            kind: PathPointKind::Fixed,
+        }
+    }
+}
+
+/// A wrap surface to fix on the body named by `body`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WrapObjectSpec {
+    /// Unique name among wrap surfaces.
+    pub name: String,
+    /// Body name (`ground` allowed).
+    pub body: String,
+    /// Pose of the surface frame in the body frame.
+    pub pose: Transform,
+    /// Its shape.
+    pub shape: WrapShape,
+    /// The side the path may wrap over.
+    pub quadrant: Quadrant,
+}
+
+/// A muscle's wrap over the surface named by `wrap_object`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathWrapSpec {
+    /// Wrap surface name.
+    pub wrap_object: String,
+    /// Path points it acts between, 0-based and inclusive; `None` for the whole path.
+    pub range: Option<[usize; 2]>,
+    /// The ellipsoid method.
+    pub method: WrapMethod,
+}
+
 /// A muscle path through named points, origin first, insertion last.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MuscleSpec {
     /// Unique name.
     pub name: String,
-    /// Point names from origin to insertion.
-    pub path: Vec<String>,
+    /// Path points from origin to insertion.
+    pub path: Vec<PathPointSpec>,
+    /// Wrap surfaces, applied in order (at most [`MAX_PATH_WRAPS`]).
+    pub wraps: Vec<PathWrapSpec>,
     /// How much force the muscle can make.
     pub capacity: MuscleCapacity,
 }
 
 impl MuscleSpec {
-    /// A muscle through the named points with no capacity data.
+    /// A muscle through the named points, all fixed, with no capacity data.
     pub fn new(name: impl Into<String>, path: Vec<String>) -> Self {
+        MuscleSpec::through(name, path.into_iter().map(PathPointSpec::fixed).collect())
+    }
+
+    /// A muscle through the given path points (fixed, conditional or moving), with no capacity
+    /// data.
+    pub fn through(name: impl Into<String>, path: Vec<PathPointSpec>) -> Self {
         MuscleSpec {
             name: name.into(),
             path,
+            wraps: Vec::new(),
             capacity: MuscleCapacity::default(),
         }
+    }
+
+    /// The same muscle wrapping over these surfaces.
+    pub fn with_wraps(mut self, wraps: Vec<PathWrapSpec>) -> Self {
+        self.wraps = wraps;
+        self
     }
 
     /// The same muscle with its capacity data.
@@ -181,6 +244,7 @@ pub struct ModelBuilder {
     joints: Vec<JointSpec>,
     points: Vec<PointSpec>,
     muscles: Vec<MuscleSpec>,
+    wrap_objects: Vec<WrapObjectSpec>,
 }
 
 impl ModelBuilder {
@@ -193,6 +257,7 @@ impl ModelBuilder {
             joints: vec![],
             points: vec![],
             muscles: vec![],
+            wrap_objects: vec![],
         }
     }
     /// Sets gravity in the ground frame, m/s².
@@ -213,6 +278,11 @@ impl ModelBuilder {
     /// Adds a named point.
     pub fn add_point(&mut self, point: PointSpec) -> &mut Self {
         self.points.push(point);
+        self
+    }
+    /// Adds a wrap surface.
+    pub fn add_wrap_object(&mut self, wrap: WrapObjectSpec) -> &mut Self {
+        self.wrap_objects.push(wrap);
         self
     }
     /// Adds a muscle.
@@ -426,28 +496,62 @@ impl ModelBuilder {
                 kind: p.kind,
             });
         }
+        let mut wrap_objects = Vec::new();
+        let mut wrap_index = HashMap::new();
+        for w in &self.wrap_objects {
+            let body = *body_index
+                .get(&w.body)
+                .ok_or_else(|| ModelError::UnknownBody {
+                    item: format!("wrap surface '{}'", w.name),
+                    body: w.body.clone(),
+                    known: known(),
+                })?;
+            validate_wrap_object(w)?;
+            if wrap_index
+                .insert(w.name.clone(), WrapObjectId(wrap_objects.len()))
+                .is_some()
+            {
+                return Err(ModelError::DuplicateName {
+                    kind: "wrap surface",
+                    name: w.name.clone(),
+                });
+            }
+            wrap_objects.push(WrapObject {
+                name: w.name.clone(),
+                body,
+                pose: w.pose,
+                shape: w.shape,
+                quadrant: w.quadrant,
+            });
+        }
         let mut muscles = Vec::new();
         let mut muscle_index = HashMap::new();
         for m in &self.muscles {
-            if m.path.len() < 2 {
+            let always = m
+                .path
+                .iter()
+                .filter(|p| !matches!(p.kind, PathPointKind::Conditional { .. }))
+                .count();
+            if always < 2 {
                 return Err(ModelError::ShortPath {
                     muscle: m.name.clone(),
-                    count: m.path.len(),
+                    count: always,
                 });
             }
             let path = m
                 .path
                 .iter()
                 .map(|p| {
-                    point_index
-                        .get(p)
-                        .copied()
-                        .ok_or_else(|| ModelError::UnknownPoint {
+                    let point = point_index.get(&p.point).copied().ok_or_else(|| {
+                        ModelError::UnknownPoint {
                             item: format!("muscle '{}'", m.name),
-                            point: p.clone(),
-                        })
+                            point: p.point.clone(),
+                        }
+                    })?;
+                    let kind = path_point_kind(&m.name, p, &coordinate_index, &coordinates)?;
+                    Ok(PathPoint { point, kind })
                 })
-                .collect::<Result<Vec<_>, _>>()?;
+                .collect::<Result<Vec<_>, ModelError>>()?;
             if muscle_index
                 .insert(m.name.clone(), MuscleId(muscles.len()))
                 .is_some()
@@ -458,9 +562,11 @@ impl ModelBuilder {
                 });
             }
             validate_capacity(&m.name, &m.capacity)?;
+            let wraps = path_wraps(m, &wrap_index)?;
             muscles.push(Muscle {
                 name: m.name.clone(),
                 path,
+                wraps,
                 capacity: m.capacity,
             });
         }
@@ -490,6 +596,7 @@ impl ModelBuilder {
             coordinates,
             points,
             muscles,
+            wrap_objects,
             nq,
             nv,
             body_index,
@@ -497,6 +604,7 @@ impl ModelBuilder {
             coordinate_index,
             point_index,
             muscle_index,
+            wrap_index,
             planar,
             spatial_inertia,
             tree,
@@ -527,6 +635,168 @@ fn preorder(joints: &[JointSpec]) -> Vec<usize> {
         }
     }
     out
+}
+
+/// Resolves the coordinate names of a path point and checks its range, frame and functions.
+fn path_point_kind(
+    muscle: &str,
+    spec: &PathPointSpec,
+    index: &HashMap<String, CoordinateId>,
+    coordinates: &[Coordinate],
+) -> Result<PathPointKind, ModelError> {
+    let bad = |what: String| ModelError::BadValue {
+        item: format!("muscle '{muscle}', path point '{}'", spec.point),
+        what,
+    };
+    let coordinate = |name: &String| -> Result<CoordinateId, ModelError> {
+        let id = *index
+            .get(name)
+            .ok_or_else(|| bad(format!("coordinate '{name}' does not exist")))?;
+        if coordinates[id.0].q_index.is_none() {
+            return Err(bad(format!(
+                "coordinate '{name}' is a rotation-vector component, not a configuration entry"
+            )));
+        }
+        Ok(id)
+    };
+    Ok(match &spec.kind {
+        PathPointKind::Fixed => PathPointKind::Fixed,
+        PathPointKind::Conditional {
+            coordinate: c,
+            range,
+        } => {
+            let [lo, hi] = *range;
+            if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+                return Err(bad(format!(
+                    "range [{lo}, {hi}] must be finite with min ≤ max"
+                )));
+            }
+            PathPointKind::Conditional {
+                coordinate: coordinate(c)?,
+                range: *range,
+            }
+        }
+        PathPointKind::Moving(moving) => {
+            let MovingLocation { frame, location } = &**moving;
+            let r = &frame.rotation;
+            if !finite3(&frame.translation)
+                || r.iter().any(|x| !x.is_finite())
+                || (r.transpose() * r - Mat3::identity()).abs().max() > 1e-6
+                || r.determinant() < 0.0
+            {
+                return Err(bad(
+                    "its frame is not a finite proper rigid transform".into()
+                ));
+            }
+            let resolve = |axis: &str, l: &LocationFunction<String>| {
+                l.function
+                    .validate()
+                    .map_err(|what| bad(format!("{axis} location: {what}")))?;
+                let wanted = usize::from(l.coordinate.is_some());
+                if l.function.arity() != wanted {
+                    return Err(bad(format!(
+                        "the {axis} location function reads {} coordinate(s) but {wanted} is given",
+                        l.function.arity()
+                    )));
+                }
+                Ok(LocationFunction {
+                    coordinate: l.coordinate.as_ref().map(coordinate).transpose()?,
+                    function: l.function.clone(),
+                })
+            };
+            PathPointKind::Moving(Box::new(MovingLocation {
+                frame: *frame,
+                location: [
+                    resolve("x", &location[0])?,
+                    resolve("y", &location[1])?,
+                    resolve("z", &location[2])?,
+                ],
+            }))
+        }
+    })
+}
+
+/// Checks a wrap surface's pose, sizes and quadrant.
+fn validate_wrap_object(w: &WrapObjectSpec) -> Result<(), ModelError> {
+    let bad = |what: String| {
+        Err(ModelError::BadValue {
+            item: format!("wrap surface '{}'", w.name),
+            what,
+        })
+    };
+    let r = &w.pose.rotation;
+    if !finite3(&w.pose.translation)
+        || r.iter().any(|x| !x.is_finite())
+        || (r.transpose() * r - Mat3::identity()).abs().max() > 1e-6
+        || r.determinant() < 0.0
+    {
+        return bad("its pose is not a finite proper rigid transform".into());
+    }
+    let sizes: &[(&str, f64)] = match &w.shape {
+        WrapShape::Sphere { radius } => &[("radius", *radius)],
+        WrapShape::Cylinder { radius, length } => &[("radius", *radius), ("length", *length)],
+        WrapShape::Ellipsoid { semi_axes } => &[
+            ("semi-axis x", semi_axes.x),
+            ("semi-axis y", semi_axes.y),
+            ("semi-axis z", semi_axes.z),
+        ],
+        WrapShape::Torus {
+            inner_radius,
+            outer_radius,
+        } => &[
+            ("inner radius", *inner_radius),
+            ("outer radius", *outer_radius),
+        ],
+    };
+    if let Some((name, v)) = sizes.iter().find(|(_, v)| !(v.is_finite() && *v > 0.0)) {
+        return bad(format!("{name} {v} m must be finite and positive"));
+    }
+    if let Quadrant::Positive(axis) | Quadrant::Negative(axis) = w.quadrant {
+        if axis > 2 {
+            return bad(format!("quadrant axis {axis} is not 0 (x), 1 (y) or 2 (z)"));
+        }
+    }
+    Ok(())
+}
+
+/// Resolves a muscle's wrap surfaces by name and checks their ranges against its path.
+fn path_wraps(
+    m: &MuscleSpec,
+    index: &HashMap<String, WrapObjectId>,
+) -> Result<Vec<PathWrap>, ModelError> {
+    let bad = |what: String| ModelError::BadValue {
+        item: format!("muscle '{}'", m.name),
+        what,
+    };
+    if m.wraps.len() > MAX_PATH_WRAPS {
+        return Err(bad(format!(
+            "{} wrap surfaces, more than the {MAX_PATH_WRAPS} a path may have",
+            m.wraps.len()
+        )));
+    }
+    m.wraps
+        .iter()
+        .map(|w| {
+            let wrap_object = *index
+                .get(&w.wrap_object)
+                .ok_or_else(|| bad(format!("wrap surface '{}' does not exist", w.wrap_object)))?;
+            if let Some([a, b]) = w.range {
+                if a > b || b >= m.path.len() {
+                    return Err(bad(format!(
+                        "wrap over '{}' acts between path points {a} and {b} (0-based), outside \
+                         its {} points or reversed",
+                        w.wrap_object,
+                        m.path.len()
+                    )));
+                }
+            }
+            Ok(PathWrap {
+                wrap_object,
+                range: w.range,
+                method: w.method,
+            })
+        })
+        .collect()
 }
 
 fn validate_capacity(muscle: &str, c: &MuscleCapacity) -> Result<(), ModelError> {

@@ -50,6 +50,11 @@ pub struct Data {
     pub(crate) ddq: Vec<f64>,
     /// Two 3 × nv point-Jacobian buffers for path (muscle) kinematics.
     pub(crate) path_jacobians: [nalgebra::DMatrix<f64>; 2],
+    /// The configuration of the last pass that placed the bodies in ground (len nq): conditional
+    /// and moving path points read their coordinates from it.
+    pub(crate) q: Vec<f64>,
+    /// Buffers for muscle paths: active points, wrapping, the path's vertices.
+    pub(crate) path_workspace: crate::kinematics::PathWorkspace,
 }
 
 impl Data {
@@ -93,6 +98,8 @@ impl Data {
                 nalgebra::DMatrix::zeros(3, model.nv()),
                 nalgebra::DMatrix::zeros(3, model.nv()),
             ],
+            q: model.default_configuration(),
+            path_workspace: crate::kinematics::PathWorkspace::new(model),
         }
     }
 
@@ -106,6 +113,12 @@ impl Data {
         } else {
             self.body_pose[c].compose(&self.pose_in_carrier[body.0])
         }
+    }
+
+    /// The configuration (len nq, rad and m) of the last forward-kinematics call, the default
+    /// configuration before the first.
+    pub fn configuration(&self) -> &[f64] {
+        &self.q
     }
 
     /// Twist of a body in its own frame (angular rad/s, linear m/s of the body origin), from the

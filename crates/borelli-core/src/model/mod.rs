@@ -11,16 +11,20 @@ mod model;
 mod moving_tree;
 mod wrap;
 
-pub use builder::{BodySpec, CoordinateSpec, JointSpec, ModelBuilder, MuscleSpec, PointSpec};
+pub use builder::{
+    BodySpec, CoordinateSpec, JointSpec, ModelBuilder, MuscleSpec, PathPointSpec, PathWrapSpec,
+    PointSpec, WrapObjectSpec,
+};
 pub use data::Data;
 pub use error::ModelError;
 pub use function::CoordinateFunction;
 pub use joint::{quaternion_rotation, CustomJoint, JointKind, TransformAxis};
 pub use model::{
-    Body, BodyId, Coordinate, CoordinateId, CoordinateKind, Joint, JointId, Model, Muscle,
-    MuscleCapacity, MuscleId, Point, PointId, PointKind, RangeViolation,
+    Body, BodyId, Coordinate, CoordinateId, CoordinateKind, Joint, JointId, LocationFunction,
+    Model, MovingLocation, Muscle, MuscleCapacity, MuscleId, PathPoint, PathPointKind, Point,
+    PointId, PointKind, RangeViolation, WrapObjectId, CONDITIONAL_RANGE_TOLERANCE,
 };
 
-pub use wrap::{Quadrant, WrapObject, WrapShape};
+pub use wrap::{PathWrap, Quadrant, WrapMethod, WrapObject, WrapShape, MAX_PATH_WRAPS};
 
 pub(crate) use joint::evaluate_joint;

@@ -33,6 +33,10 @@ typed_id!(
     /// Index of a muscle in [`Model::muscles`].
     MuscleId
 );
+typed_id!(
+    /// Index of a wrap surface in [`Model::wrap_objects`].
+    WrapObjectId
+);
 
 /// A rigid segment: mass, centre of mass and inertia, in its own body frame.
 #[derive(Debug, Clone, PartialEq)]
@@ -147,13 +151,69 @@ pub struct Point {
     pub kind: PointKind,
 }
 
+/// OpenSim's `ConditionalPathPoint` tolerance: a point is active while its coordinate lies within
+/// `[lo − 1e-5, hi + 1e-5]` (`ConditionalPathPoint::isActive`).
+pub const CONDITIONAL_RANGE_TOLERANCE: f64 = 1e-5;
+
+/// How a point of a muscle path takes part in it (OpenSim's `PathPoint`, `ConditionalPathPoint`
+/// and `MovingPathPoint`, Delp et al. 1990). `C` names coordinates: a [`CoordinateId`] in a
+/// [`Model`], a name in a [`super::MuscleSpec`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum PathPointKind<C = CoordinateId> {
+    /// Fixed at the point's location on its body.
+    Fixed,
+    /// Fixed at the point's location, but part of the path only while `coordinate` lies in
+    /// `range` (rad or m, widened by [`CONDITIONAL_RANGE_TOLERANCE`]): the path length jumps
+    /// when it switches.
+    Conditional {
+        /// The coordinate that switches the point.
+        coordinate: C,
+        /// `[lo, hi]`, rad or m.
+        range: [f64; 2],
+    },
+    /// On its body at `frame · (x, y, z)` with each of x, y, z (m) a function of one coordinate
+    /// or a constant; the point's own `location` is where it lies in the default configuration.
+    Moving(Box<MovingLocation<C>>),
+}
+
+/// Where a moving path point lies: `frame · (x, y, z)` in its body frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MovingLocation<C = CoordinateId> {
+    /// Pose in the body frame of the frame the functions are given in.
+    pub frame: Transform,
+    /// The functions for x, y and z.
+    pub location: [LocationFunction<C>; 3],
+}
+
+/// One component of a moving path point's location: `function(coordinate)`, m, or a constant
+/// when `coordinate` is `None` (and the function reads none).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocationFunction<C = CoordinateId> {
+    /// The coordinate the function reads.
+    pub coordinate: Option<C>,
+    /// The function, m.
+    pub function: super::CoordinateFunction,
+}
+
+/// A point of a muscle path: a named point of the model and how it takes part.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathPoint {
+    /// The named point (its body, and its location unless it moves).
+    pub point: PointId,
+    /// Fixed, conditional or moving.
+    pub kind: PathPointKind,
+}
+
 /// A muscle as a line path: origin, optional via points, insertion (NotesBook §3, massless cable).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Muscle {
     /// Name, unique among muscles.
     pub name: String,
-    /// Path points from origin to insertion.
-    pub path: Vec<PointId>,
+    /// Path points from origin to insertion, the conditional ones included: the path at a pose
+    /// runs through the active ones ([`crate::kinematics::muscle_path`]).
+    pub path: Vec<PathPoint>,
+    /// The surfaces the path wraps over, applied in order (OpenSim's `PathWrapSet`).
+    pub wraps: Vec<super::PathWrap>,
     /// How much force the muscle can make.
     pub capacity: MuscleCapacity,
 }
@@ -193,6 +253,7 @@ pub struct Model {
     pub(crate) coordinates: Vec<Coordinate>,
     pub(crate) points: Vec<Point>,
     pub(crate) muscles: Vec<Muscle>,
+    pub(crate) wrap_objects: Vec<super::WrapObject>,
     pub(crate) nq: usize,
     pub(crate) nv: usize,
     pub(crate) body_index: HashMap<String, BodyId>,
@@ -200,6 +261,7 @@ pub struct Model {
     pub(crate) coordinate_index: HashMap<String, CoordinateId>,
     pub(crate) point_index: HashMap<String, PointId>,
     pub(crate) muscle_index: HashMap<String, MuscleId>,
+    pub(crate) wrap_index: HashMap<String, WrapObjectId>,
     pub(crate) planar: bool,
     /// Each body's spatial inertia about its frame origin, body axes.
     pub(crate) spatial_inertia: Vec<crate::spatial::SpatialInertia>,
@@ -243,6 +305,18 @@ impl Model {
     /// Muscles.
     pub fn muscles(&self) -> &[Muscle] {
         &self.muscles
+    }
+    /// Wrap surfaces fixed on bodies.
+    pub fn wrap_objects(&self) -> &[super::WrapObject] {
+        &self.wrap_objects
+    }
+    /// Wrap surface by id.
+    pub fn wrap_object(&self, id: WrapObjectId) -> &super::WrapObject {
+        &self.wrap_objects[id.0]
+    }
+    /// Wrap surface id by name.
+    pub fn wrap_object_id(&self, name: &str) -> Option<WrapObjectId> {
+        self.wrap_index.get(name).copied()
     }
     /// Body by id.
     pub fn body(&self, id: BodyId) -> &Body {

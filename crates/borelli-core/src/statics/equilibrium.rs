@@ -15,7 +15,7 @@ use std::ops::Range;
 use nalgebra::{DMatrix, DVector};
 
 use super::{ExternalLoad, StaticsError, Wrench};
-use crate::model::{BodyId, Data, JointId, Model};
+use crate::model::{BodyId, Data, JointId, Model, MuscleId};
 use crate::spatial::Vec3;
 
 /// Which joints to analyse and what loads to include.
@@ -133,13 +133,17 @@ pub fn equilibrium(
         });
     }
     let mut muscle_unit = vec![vec![Wrench::default(); nm]; nj];
-    for (m, muscle) in model.muscles().iter().enumerate() {
-        for w in muscle.path.windows(2) {
-            let (a, b) = (model.point(w[0]), model.point(w[1]));
-            let pa = data.body_pose(a.body).transform_point(&a.location);
-            let pb = data.body_pose(b.body).transform_point(&b.location);
+    // Each straight piece of a path pulls the bodies at its ends toward each other; an arc is
+    // internal to its wrap surface's body.
+    let mut workspace = crate::kinematics::PathWorkspace::new(model);
+    for muscle in (0..nm).map(MuscleId) {
+        let m = muscle.0;
+        let route = crate::kinematics::compute_muscle_path(model, data, muscle, &mut workspace);
+        for (i, w) in route.vertices().windows(2).enumerate() {
+            let (a, b) = (&w[0], &w[1]);
+            let (pa, pb) = (a.position, b.position);
             let d = pb - pa;
-            if a.body == b.body || d.norm() < 1e-12 {
+            if route.is_arc(i) || a.body == b.body || d.norm() < 1e-12 {
                 continue;
             }
             let u = d.normalize();

@@ -221,15 +221,14 @@ pub fn classify_lever(
     // Generalized force per unit force at p: f · (v₀ + ω × p), the moment about the axis for a hinge.
     let per_unit = |f: &Vec3, p: &Vec3| f.dot(&(twist.linear + omega.cross(p)));
 
-    let path = &model.muscle(muscle).path;
-    let position = |k: usize| {
-        let point = model.point(path[k]);
-        data.body_pose(point.body).transform_point(&point.location)
-    };
+    let mut workspace = crate::kinematics::PathWorkspace::new(model);
+    let route = crate::kinematics::compute_muscle_path(model, data, muscle, &mut workspace);
+    let path = route.vertices();
+    let position = |k: usize| path[k].position;
     let mut effort_point = None;
     let mut effort_moment = 0.0;
     for k in 0..path.len() {
-        if !on_lever(model.point(path[k]).body) {
+        if !on_lever(path[k].body) {
             continue;
         }
         let p = position(k);
@@ -238,11 +237,14 @@ pub fn classify_lever(
             .into_iter()
             .flatten()
         {
+            if route.is_arc(k.min(nb)) {
+                continue;
+            }
             let d = position(nb) - p;
             if d.norm() > 1e-12 {
                 pull += d.normalize();
             }
-            if effort_point.is_none() && !on_lever(model.point(path[nb]).body) {
+            if effort_point.is_none() && !on_lever(path[nb].body) {
                 effort_point = Some(p);
             }
         }

@@ -8,9 +8,10 @@ use borelli_core::motion::CubicSpline;
 use borelli_core::spatial::Vec3;
 
 use super::error::OpenSimFileError;
-use super::storage::{interpolate, read_storage_file, Table};
+use super::storage::{interpolate, read_load_table, Table};
 use super::text::read_text;
 use super::xml::{child, folder_of, Xml};
+use crate::c3d::C3dSettings;
 use crate::model_file::Location;
 
 /// An ExternalLoads file: a set of [`ExternalForce`]s and the data file that supplies them.
@@ -20,7 +21,8 @@ pub struct ExternalLoads {
     pub name: String,
     /// The forces, in file order, disabled ones included.
     pub forces: Vec<ExternalForce>,
-    /// `<datafile>`, resolved against the XML file's folder; `None` when absent or empty.
+    /// `<datafile>` (a `.mot`/`.sto`, or a `.c3d` whose force platforms give the columns), resolved
+    /// against the XML file's folder; `None` when absent or empty.
     pub data_file: Option<PathBuf>,
     /// `<external_loads_model_kinematics_file>`, resolved against the XML file's folder, when
     /// given. OpenSim 4 ignores it (it expresses ground points in the body at the current pose
@@ -96,9 +98,10 @@ struct BoundForce {
 }
 
 impl ExternalLoads {
-    /// Reads the data file ([`ExternalLoads::data_file`]) and binds the forces to its columns (see
-    /// [`ExternalLoads::bind`]).
-    pub fn read_data(&self) -> Result<LoadData, OpenSimFileError> {
+    /// Reads the data file ([`ExternalLoads::data_file`]: a `.mot`/`.sto`, or a `.c3d` whose force
+    /// platforms are converted with `c3d`, see [`super::read_load_table`]) and binds the forces to
+    /// its columns (see [`ExternalLoads::bind`]).
+    pub fn read_data(&self, c3d: &C3dSettings) -> Result<LoadData, OpenSimFileError> {
         let path = self
             .data_file
             .as_ref()
@@ -106,7 +109,7 @@ impl ExternalLoads {
                 at: Location::file(self.origin.clone()),
                 what: "<datafile>, the table of the loads".to_string(),
             })?;
-        let table = read_storage_file(path)?;
+        let table = read_load_table(path, c3d)?;
         self.bind(table, &path.display().to_string())
     }
 
@@ -204,6 +207,18 @@ impl LoadData {
     /// whose time column is rounded. A time up to half a sample step beyond either end takes the
     /// end row (linear) or the end interval's cubic (spline); further out is an error.
     pub fn forces_at(&self, time: f64) -> Result<Vec<AppliedForce<'_>>, OpenSimFileError> {
+        let mut forces = Vec::with_capacity(self.forces.len());
+        self.visit_forces_at(time, |_, force| forces.push(force))?;
+        Ok(forces)
+    }
+
+    /// The forces of [`LoadData::forces_at`], each handed to `visit` with its index in file
+    /// order, without collecting them: a solve over many frames allocates nothing.
+    pub fn visit_forces_at<'a>(
+        &'a self,
+        time: f64,
+        mut visit: impl FnMut(usize, AppliedForce<'a>),
+    ) -> Result<(), OpenSimFileError> {
         let times = self.table.times();
         let (row, fraction) =
             self.table
@@ -220,19 +235,21 @@ impl LoadData {
             _ => interpolate(&columns[column], row, fraction),
         };
         let vector = |indices: [usize; 3]| Vec3::from_fn(|axis, _| value(indices[axis]));
-        Ok(self
-            .forces
-            .iter()
-            .map(|bound| AppliedForce {
-                name: &bound.force.name,
-                body: &bound.force.applied_to_body,
-                force_frame: &bound.force.force_expressed_in_body,
-                point_frame: &bound.force.point_expressed_in_body,
-                force: bound.force_columns.map_or_else(Vec3::zeros, vector),
-                point: bound.point_columns.map(vector),
-                torque: bound.torque_columns.map_or_else(Vec3::zeros, vector),
-            })
-            .collect())
+        for (index, bound) in self.forces.iter().enumerate() {
+            visit(
+                index,
+                AppliedForce {
+                    name: &bound.force.name,
+                    body: &bound.force.applied_to_body,
+                    force_frame: &bound.force.force_expressed_in_body,
+                    point_frame: &bound.force.point_expressed_in_body,
+                    force: bound.force_columns.map_or_else(Vec3::zeros, vector),
+                    point: bound.point_columns.map(vector),
+                    torque: bound.torque_columns.map_or_else(Vec3::zeros, vector),
+                },
+            );
+        }
+        Ok(())
     }
 }
 
@@ -241,7 +258,7 @@ impl LoadData {
 ///
 /// ```no_run
 /// let loads = borelli_io::opensim::read_external_loads_file("subject01_walk1_grf.xml")?;
-/// let data = loads.read_data()?;
+/// let data = loads.read_data(&borelli_io::c3d::C3dSettings::default())?;
 /// for force in data.forces_at(0.5)? {
 ///     println!("{} on {}: {} N", force.name, force.body, force.force);
 /// }

@@ -10,7 +10,9 @@ use std::path::{Path, PathBuf};
 use borelli_core::dynamics::rnea;
 use borelli_core::kinematics::{forward_kinematics, KinematicsError};
 use borelli_core::model::{BodyId, Data};
-use borelli_core::motion::{butterworth_lowpass, pad_mirrored, MotionError, QuinticSpline};
+use borelli_core::motion::{
+    butterworth_lowpass, pad_mirrored, MotionError, QuinticKnots, QuinticSpline,
+};
 use borelli_core::spatial::Vec3;
 use borelli_core::statics::{ExternalLoad, LoadFrame};
 
@@ -19,6 +21,7 @@ use super::external_loads::{read_external_loads_file, AppliedForce, LoadData};
 use super::model::{read_osim_file, MotionType, OsimModel};
 use super::setup::{read_id_setup_file, IdSetup};
 use super::storage::{read_storage_file, Table};
+use crate::c3d::C3dSettings;
 
 /// The name OpenSim gives the table of generalized forces (its first header line).
 pub const ID_TABLE_NAME: &str = "Inverse Dynamics Generalized Forces";
@@ -89,6 +92,9 @@ pub struct IdTrial {
     /// One spline per model coordinate, in `v` order; rad or m against s.
     splines: Vec<QuinticSpline>,
     loads: Option<LoadData>,
+    /// Per force of `loads`, in file order: the bodies it acts on, its force is expressed in and
+    /// its point is expressed in, looked up by name once.
+    load_bodies: Vec<[BodyId; 3]>,
     /// The output time stamps, s.
     times: Vec<f64>,
     /// Model coordinates the coordinates file has no column for.
@@ -111,8 +117,12 @@ pub struct IdSetupTrial {
 impl IdSetupTrial {
     /// Reads the setup at `path` and everything it names (model, coordinates, ExternalLoads and
     /// their data), relative paths against the setup's folder. `coordinates` replaces the setup's
-    /// `<coordinates_file>` when given.
-    pub fn read(path: &Path, coordinates: Option<&Path>) -> Result<IdSetupTrial, IdTrialError> {
+    /// `<coordinates_file>` when given; a `.c3d` ExternalLoads datafile is converted with `c3d`.
+    pub fn read(
+        path: &Path,
+        coordinates: Option<&Path>,
+        c3d: &C3dSettings,
+    ) -> Result<IdSetupTrial, IdTrialError> {
         let setup = read_id_setup_file(path)?;
         let missing = |what| IdTrialError::MissingSetting {
             setup: path.display().to_string(),
@@ -136,7 +146,7 @@ impl IdSetupTrial {
             .as_ref()
             .map(|file| {
                 read_external_loads_file(file)?
-                    .read_data()?
+                    .read_data(c3d)?
                     .with_cubic_splines()
             })
             .transpose()?;
@@ -231,9 +241,9 @@ impl IdTrial {
             let mean = (times[times.len() - 1] - times[0]) / (times.len() - 1) as f64;
             if mean - dt > f64::EPSILON {
                 let resampled = resample_times(&times, dt);
+                let knots = QuinticKnots::new(&times).map_err(|e| signal("time", e))?;
                 for (column, name) in columns.iter_mut().zip(&names) {
-                    let spline =
-                        QuinticSpline::interpolate(&times, column).map_err(|e| signal(name, e))?;
+                    let spline = knots.interpolate(column).map_err(|e| signal(name, e))?;
                     *column = resampled.iter().map(|&t| spline.evaluate(t).0).collect();
                 }
                 times = resampled;
@@ -249,28 +259,31 @@ impl IdTrial {
                 }
             }
         }
+        let knots = QuinticKnots::new(&times).map_err(|e| signal("time", e))?;
         let splines = columns
             .iter()
             .zip(&names)
-            .map(|(column, name)| {
-                QuinticSpline::interpolate(&times, column).map_err(|e| signal(name, e))
-            })
+            .map(|(column, name)| knots.interpolate(column).map_err(|e| signal(name, e)))
             .collect::<Result<Vec<_>, _>>()?;
         let (first, last) = (times[0], times[times.len() - 1]);
         let (start, end) = settings.time_range.unwrap_or(recorded);
         let (start, end) = (start.max(first), end.min(last));
         let output = times[find_index(&times, start)..=find_index(&times, end)].to_vec();
+        let mut load_bodies = Vec::new();
         if let Some(loads) = &loads {
             for force in loads.forces_at(output[0])? {
-                for body in [force.body, force.force_frame, force.point_frame] {
-                    body_id(&osim, &force, body)?;
-                }
+                load_bodies.push([
+                    body_id(&osim, &force, force.body)?,
+                    body_id(&osim, &force, force.force_frame)?,
+                    body_id(&osim, &force, force.point_frame)?,
+                ]);
             }
         }
         Ok(IdTrial {
             osim,
             splines,
             loads,
+            load_bodies,
             times: output,
             missing,
         })
@@ -305,40 +318,79 @@ impl IdTrial {
             .collect()
     }
 
+    /// Buffers for [`IdTrial::solve_frame`]: the model's [`Data`], q, q̇, q̈ and one load per
+    /// external force.
+    pub fn workspace(&self) -> IdWorkspace {
+        let n = self.splines.len();
+        IdWorkspace {
+            data: Data::new(&self.osim.model),
+            q: vec![0.0; n],
+            v: vec![0.0; n],
+            a: vec![0.0; n],
+            loads: Vec::with_capacity(self.load_bodies.len()),
+        }
+    }
+
     /// q (rad, m), q̇ and q̈ at `time` (s) from the coordinate splines, each len nv.
     pub fn state_at(&self, time: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         let n = self.splines.len();
         let (mut q, mut v, mut a) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        for (i, spline) in self.splines.iter().enumerate() {
-            (q[i], v[i], a[i]) = spline.evaluate(time);
-        }
+        self.state_into(time, &mut q, &mut v, &mut a);
         (q, v, a)
     }
 
-    /// The generalized forces of output frame `frame` (N·m or N, len nv, `v` order), `data` a
-    /// workspace of [`IdTrial::osim`]'s model.
-    pub fn solve_frame(&self, frame: usize, data: &mut Data) -> Result<Vec<f64>, IdTrialError> {
+    /// [`IdTrial::state_at`] into buffers of len nv.
+    fn state_into(&self, time: f64, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        for (i, spline) in self.splines.iter().enumerate() {
+            (q[i], v[i], a[i]) = spline.evaluate(time);
+        }
+    }
+
+    /// The generalized forces of output frame `frame` (N·m or N, len nv, `v` order), in
+    /// `workspace` (from [`IdTrial::workspace`]); allocates nothing.
+    pub fn solve_frame<'w>(
+        &self,
+        frame: usize,
+        workspace: &'w mut IdWorkspace,
+    ) -> Result<&'w [f64], IdTrialError> {
         let time = self.times[frame];
         let dynamics = |error| IdTrialError::Dynamics { time, error };
-        let (q, v, a) = self.state_at(time);
+        let ws = workspace;
+        self.state_into(time, &mut ws.q, &mut ws.v, &mut ws.a);
         let model = &self.osim.model;
-        let mut loads = Vec::new();
         if let Some(data_loads) = &self.loads {
-            forward_kinematics(model, data, &q).map_err(dynamics)?;
-            for force in data_loads.forces_at(time)? {
-                loads.push(self.external_load(&force, data)?);
-            }
+            forward_kinematics(model, &mut ws.data, &ws.q).map_err(dynamics)?;
+            let (data, loads) = (&ws.data, &mut ws.loads);
+            data_loads.visit_forces_at(time, |index, force| {
+                let load = self.external_load(&force, self.load_bodies[index], data);
+                match loads.get_mut(index) {
+                    Some(slot) => {
+                        // The label stays: only the numbers change from frame to frame.
+                        slot.body = load.body;
+                        slot.point = load.point;
+                        slot.force = load.force;
+                        slot.torque = load.torque;
+                        slot.frame = load.frame;
+                    }
+                    None => loads.push(ExternalLoad {
+                        label: force.name.to_string(),
+                        ..load
+                    }),
+                }
+            })?;
         }
-        let tau = rnea(model, data, &q, &v, &a, &loads).map_err(dynamics)?;
-        Ok(tau.to_vec())
+        rnea(model, &mut ws.data, &ws.q, &ws.v, &ws.a, &ws.loads).map_err(dynamics)
     }
 
     /// Every output frame solved: the table OpenSim writes as `inverse_dynamics.sto`.
     pub fn solve(&self) -> Result<Table, IdTrialError> {
-        let mut data = Data::new(&self.osim.model);
+        let mut workspace = self.workspace();
         let mut columns = vec![Vec::with_capacity(self.times.len()); self.splines.len()];
         for frame in 0..self.times.len() {
-            for (column, value) in columns.iter_mut().zip(self.solve_frame(frame, &mut data)?) {
+            for (column, &value) in columns
+                .iter_mut()
+                .zip(self.solve_frame(frame, &mut workspace)?)
+            {
                 column.push(value);
             }
         }
@@ -357,17 +409,17 @@ impl IdTrial {
         )?)
     }
 
-    /// A measured force as a load on its body: the point taken into the body's frame through the
+    /// A measured force as a load on its body (`bodies`: the body, the force's frame and the
+    /// point's frame), without a label: the point taken into the body's frame through the
     /// current pose in `data` (forward kinematics done), the force and torque in ground axes or
     /// the body's.
     fn external_load(
         &self,
         force: &AppliedForce,
+        bodies: [BodyId; 3],
         data: &Data,
-    ) -> Result<ExternalLoad, IdTrialError> {
-        let body = body_id(&self.osim, force, force.body)?;
-        let frame = body_id(&self.osim, force, force.force_frame)?;
-        let point_frame = body_id(&self.osim, force, force.point_frame)?;
+    ) -> ExternalLoad {
+        let [body, frame, point_frame] = bodies;
         let pose = data.body_pose(body);
         let point = force.point.map_or_else(Vec3::zeros, |p| {
             if point_frame == body {
@@ -384,15 +436,25 @@ impl IdTrial {
             let r = data.body_pose(frame).rotation;
             (LoadFrame::World, r * force.force, r * force.torque)
         };
-        Ok(ExternalLoad {
-            label: force.name.to_string(),
+        ExternalLoad {
+            label: String::new(),
             body,
             point,
             force: f,
             torque: t,
             frame: load_frame,
-        })
+        }
     }
+}
+
+/// Every buffer one frame of [`IdTrial::solve_frame`] writes, made by [`IdTrial::workspace`].
+#[derive(Debug, Clone)]
+pub struct IdWorkspace {
+    data: Data,
+    q: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    loads: Vec<ExternalLoad>,
 }
 
 fn body_id(osim: &OsimModel, force: &AppliedForce, name: &str) -> Result<BodyId, IdTrialError> {

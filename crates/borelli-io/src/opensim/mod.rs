@@ -16,6 +16,7 @@ mod setup;
 mod storage;
 mod text;
 mod trc;
+mod wrap;
 mod xml;
 
 pub use error::{IkTrialError, OpenSimFileError, TableError};
@@ -23,18 +24,21 @@ pub use external_loads::{
     read_external_loads_file, read_external_loads_str, AppliedForce, ExternalForce, ExternalLoads,
     LoadData,
 };
-pub use id_trial::{IdSetupTrial, IdTrial, IdTrialError, IdTrialSettings, ID_TABLE_NAME};
+pub use id_trial::{
+    IdSetupTrial, IdTrial, IdTrialError, IdTrialSettings, IdWorkspace, ID_TABLE_NAME,
+};
 pub use ik_trial::{
-    is_rotational, marker_tasks_for_all, solve_ik_setup, solve_ik_trial, IkFrame, IkSetupTrial,
-    IkTrial, IkTrialTasks,
+    ik_tool_settings, is_rotational, marker_tasks_for_all, solve_ik_setup, solve_ik_trial, IkFrame,
+    IkSetupTrial, IkTrial, IkTrialTasks,
 };
 pub use model::{
     read_osim_file, read_osim_str, MotionType, OsimCoordinate, OsimModel, OsimWarning,
 };
 pub use muscle::{OsimMuscle, OsimMuscleKind};
 pub use setup::{
-    read_id_setup_file, read_id_setup_str, read_ik_setup_file, read_ik_setup_str, CoordinateTarget,
-    IdSetup, IkCoordinateTask, IkMarkerTask, IkSetup,
+    read_analyze_setup_file, read_analyze_setup_str, read_id_setup_file, read_id_setup_str,
+    read_ik_setup_file, read_ik_setup_str, AnalyzeSetup, CoordinateTarget, IdSetup,
+    IkCoordinateTask, IkMarkerTask, IkSetup, MuscleAnalysisSetup,
 };
-pub use storage::{read_storage_file, read_storage_str, write_storage, Table};
-pub use trc::{read_trc_file, read_trc_str, write_trc, LengthUnit, MarkerTable};
+pub use storage::{read_load_table, read_storage_file, read_storage_str, write_storage, Table};
+pub use trc::{read_marker_file, read_trc_file, read_trc_str, write_trc, LengthUnit, MarkerTable};

@@ -17,6 +17,7 @@ use super::error::OpenSimFileError;
 use super::function::{list, read_function};
 use super::muscle::{read_force_set, OsimMuscle};
 use super::text::read_text;
+use super::wrap::read_wrap_objects;
 use super::xml::{child, Xml};
 use crate::model_file::Location;
 
@@ -62,8 +63,8 @@ pub struct OsimCoordinate {
     pub name: String,
     /// How it moves its joint.
     pub motion_type: MotionType,
-    /// `<clamped>`: OpenSim keeps it inside its range. Borelli's inverse kinematics keeps every
-    /// coordinate inside its range, clamped or not.
+    /// `<clamped>`: inverse kinematics keeps it inside its range (OpenSim's and Borelli's marker
+    /// trials alike); an unclamped coordinate may leave it.
     pub clamped: bool,
 }
 
@@ -121,13 +122,13 @@ pub fn read_osim_file(path: impl AsRef<Path>) -> Result<OsimModel, OpenSimFileEr
 ///   `<clamped>` and the motion type in [`OsimModel::coordinates`].
 /// - **Markers**: points of kind marker at `<location>` in their `socket_parent_frame`.
 /// - **Muscles**: see [`super::muscle`].
+/// - **Wrap surfaces**: see [`super::wrap`].
 ///
 /// Geometry (`attached_geometry`, `FrameGeometry`, `Appearance`) is ignored without a warning; so
 /// are `<credits>`, `<publications>`, units, and constraints whose `<isEnforced>` is false.
-/// Wrap objects, constraints, contact geometry, controllers, probes, components, forces other
+/// Constraints, contact geometry, controllers, probes, components, forces other
 /// than muscles, `BallJoint`/`FreeJoint` rotations (OpenSim integrates them as quaternions),
-/// prescribed coordinates and unclamped coordinates are each reported in
-/// [`OsimModel::warnings`].
+/// and prescribed coordinates are each reported in [`OsimModel::warnings`].
 pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileError> {
     let xml = Xml::parse(text, origin)?;
     let model_node = xml.tool("Model")?;
@@ -138,6 +139,7 @@ pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileE
         coordinates: HashMap::new(),
         places: HashMap::new(),
         ground: GROUND.to_string(),
+        unread_wraps: HashSet::new(),
     };
     let name = model_node.attribute("name").unwrap_or("model");
     let mut builder = ModelBuilder::new(name);
@@ -148,7 +150,9 @@ pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileE
     );
     if let Some(ground) = child(model_node, "Ground") {
         reader.ground = ground.attribute("name").unwrap_or(GROUND).to_string();
-        reader.wrap_objects(ground, "ground");
+        for wrap in read_wrap_objects(&mut reader, ground, GROUND)? {
+            builder.add_wrap_object(wrap);
+        }
     }
     reader.frames.insert(
         format!("/{}", reader.ground),
@@ -161,6 +165,9 @@ pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileE
             Frame::Body(spec.name.clone()),
         );
         reader.place(&spec.name, body);
+        for wrap in read_wrap_objects(&mut reader, body, &spec.name)? {
+            builder.add_wrap_object(wrap);
+        }
         builder.add_body(spec);
     }
     let joints: Vec<Node> = objects(model_node, "JointSet").collect();
@@ -173,7 +180,6 @@ pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileE
         coordinates.extend(extra);
         builder.add_joint(spec);
     }
-    reader.unclamped_warning(model_node, &coordinates);
     reader.constraints(model_node);
     let mut point_names = HashSet::new();
     for marker in objects(model_node, "MarkerSet") {
@@ -279,6 +285,9 @@ pub(super) struct Reader<'x, 'a> {
     places: HashMap<String, usize>,
     /// OpenSim's name of the ground frame.
     ground: String,
+    /// Wrap surfaces not in the model (inactive, or of a class not read): paths naming them run
+    /// without them.
+    pub unread_wraps: HashSet<String>,
 }
 
 impl<'x, 'a> Reader<'x, 'a> {
@@ -340,27 +349,12 @@ impl<'x, 'a> Reader<'x, 'a> {
         let mass = self.xml.number(node, "mass")?.unwrap_or(0.0);
         let centre_of_mass = self.vec3(node, "mass_center")?.unwrap_or_else(Vec3::zeros);
         let [xx, yy, zz, xy, xz, yz] = self.fixed::<6>(node, "inertia")?.unwrap_or([0.0; 6]);
-        self.wrap_objects(node, &name);
         Ok(BodySpec {
             name,
             mass,
             centre_of_mass,
             inertia: Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
         })
-    }
-
-    /// One warning per wrap object of body (or ground) `node`.
-    fn wrap_objects(&mut self, node: Node, body: &str) {
-        for wrap in objects(node, "WrapObjectSet") {
-            self.warn(
-                wrap,
-                format!(
-                    "wrap surface on '{body}' is not represented: Borelli's muscle paths are \
-                     straight lines between their points, so paths that wrap over it are shorter \
-                     and have other moment arms where OpenSim wraps them"
-                ),
-            );
-        }
     }
 
     /// Adds the offset frames a joint declares to the frame table.
@@ -715,28 +709,6 @@ impl<'x, 'a> Reader<'x, 'a> {
         })
     }
 
-    /// One warning naming the coordinates the file leaves unclamped, whose behaviour differs.
-    fn unclamped_warning(&mut self, model: Node, coordinates: &[OsimCoordinate]) {
-        let unclamped: Vec<&str> = coordinates
-            .iter()
-            .filter(|c| !c.clamped)
-            .map(|c| c.name.as_str())
-            .collect();
-        if unclamped.is_empty() {
-            return;
-        }
-        let joint_set = child(model, "JointSet").unwrap_or(model);
-        self.warn(
-            joint_set,
-            format!(
-                "{} coordinate(s) are not clamped, so OpenSim's inverse kinematics may take them \
-                 past their ranges; Borelli's keeps every coordinate inside its range: {}",
-                unclamped.len(),
-                unclamped.join(", ")
-            ),
-        );
-    }
-
     /// One warning per enforced constraint: the core's models are trees without constraints.
     fn constraints(&mut self, model: Node) {
         for constraint in objects(model, "ConstraintSet") {
@@ -801,7 +773,7 @@ pub(super) fn resolve_path(owner: &str, path: &str) -> String {
 
 /// The rotation of body-fixed X-Y-Z Euler angles `θ`: `R = Rx(θ₁)·Ry(θ₂)·Rz(θ₃)` (OpenSim's
 /// `orientation` and `xyz_body_rotation`).
-fn body_fixed_xyz(theta: &Vec3) -> Mat3 {
+pub(super) fn body_fixed_xyz(theta: &Vec3) -> Mat3 {
     rotation_about(&Vec3::x(), theta.x)
         * rotation_about(&Vec3::y(), theta.y)
         * rotation_about(&Vec3::z(), theta.z)

@@ -6,6 +6,8 @@ use std::path::Path;
 
 use super::error::{OpenSimFileError, TableError};
 use super::text::{end_of, found, lines, number, read_text, Line};
+use super::trc::is_c3d;
+use crate::c3d::{read_c3d_file, C3dSettings};
 
 /// A time-series table as OpenSim writes it in a `.mot` or `.sto` file: one column per label,
 /// one row per time stamp. Values are as the file has them: rotational columns are in degrees when
@@ -260,6 +262,20 @@ pub(super) fn interpolate(values: &[f64], row: usize, fraction: f64) -> f64 {
     }
 }
 
+/// Reads a table of ground reactions as OpenSim's tools accept it: a `.c3d` file's force
+/// platforms (by its extension, any case; see [`crate::c3d::read_c3d_bytes`]) converted with
+/// `c3d`, anything else as a `.mot`/`.sto` (see [`read_storage_str`]).
+pub fn read_load_table(
+    path: impl AsRef<Path>,
+    c3d: &C3dSettings,
+) -> Result<Table, OpenSimFileError> {
+    if is_c3d(path.as_ref()) {
+        Ok(read_c3d_file(path, c3d)?.ground_reactions)
+    } else {
+        read_storage_file(path)
+    }
+}
+
 /// Reads the `.mot` or `.sto` file at `path` (see [`read_storage_str`]).
 ///
 /// ```no_run
@@ -375,7 +391,8 @@ pub fn read_storage_str(text: &str, origin: &str) -> Result<Table, OpenSimFileEr
     let mut times = Vec::new();
     let mut columns = vec![Vec::new(); labels.len()];
     for line in lines.filter(|l| !l.text.trim().is_empty()) {
-        let mut fields = line.text.split_whitespace();
+        // Byte-wise: a row is ASCII numbers between tabs or spaces.
+        let mut fields = line.text.split_ascii_whitespace();
         let time_field = fields.next().unwrap_or(line.text);
         let time = number(&line, origin, time_field, || {
             "a time in seconds".to_string()

@@ -6,6 +6,8 @@ use std::path::Path;
 
 use borelli_core::spatial::Vec3;
 
+use crate::c3d::{read_c3d_file, C3dSettings};
+
 use super::error::{OpenSimFileError, TableError};
 use super::storage::{first_bad_time, nearest};
 use super::text::{end_of, found, lines, number, read_text, Line};
@@ -209,6 +211,26 @@ pub fn read_trc_file(path: impl AsRef<Path>) -> Result<MarkerTable, OpenSimFileE
     read_trc_str(&text, &file)
 }
 
+/// Reads the marker file at `path` as OpenSim's tools accept it: a `.c3d` file (by its extension,
+/// any case) through [`crate::c3d::read_c3d_file`] with `c3d`, anything else as a `.trc` (see
+/// [`read_trc_str`]).
+pub fn read_marker_file(
+    path: impl AsRef<Path>,
+    c3d: &C3dSettings,
+) -> Result<MarkerTable, OpenSimFileError> {
+    if is_c3d(path.as_ref()) {
+        Ok(read_c3d_file(path, c3d)?.markers)
+    } else {
+        read_trc_file(path)
+    }
+}
+
+/// Whether `path` names a C3D file (extension `c3d`, any case).
+pub(super) fn is_c3d(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("c3d"))
+}
+
 /// Reads `.trc` marker trajectories from `text`; `origin` names it in errors.
 ///
 /// - Line 1 (`PathFileType …`) is informational. Lines 2 and 3 are the names and values of the
@@ -284,8 +306,11 @@ pub fn read_trc_str(text: &str, origin: &str) -> Result<MarkerTable, OpenSimFile
     let mut frame_numbers = Vec::new();
     let mut times = Vec::new();
     let mut positions = Vec::new();
+    // One buffer of fields for every row.
+    let mut fields: Vec<&str> = Vec::new();
     for line in lines.filter(|l| !l.text.trim().is_empty()) {
-        let fields: Vec<&str> = line.tab_fields().collect();
+        fields.clear();
+        fields.extend(line.tab_fields());
         let needed = 2 + 3 * marker_count;
         if fields.len() < needed || fields[needed..].iter().any(|f| !f.trim().is_empty()) {
             return Err(OpenSimFileError::Invalid {
