@@ -6,7 +6,9 @@
 
 use super::{check_input, KinematicsError};
 use crate::model::{evaluate_joint, Data, Model};
-use crate::spatial::{coordinate_axis_rotation, rotate_about_coordinate_axis, Motion, Transform};
+use crate::spatial::{
+    coordinate_axis_rotation, rotate_about_coordinate_axis, sin_cos_all, Motion, Transform,
+};
 
 /// Poses of every body for configuration `q` (len `model.nq()`, rad and m), written into `data`.
 pub fn forward_kinematics(
@@ -106,6 +108,7 @@ fn run(
     if a.is_some() {
         data.body_acceleration[0] = ground_acceleration;
     }
+    sin_cos_all(q, &mut data.q_sin, &mut data.q_cos);
     for &j in &tree.joints {
         let joint = &model.joints()[j];
         let i = j + 1;
@@ -114,8 +117,7 @@ fn run(
         if let Some(axis) = tree.coordinate_axis[j] {
             // Revolute about a coordinate axis: λT = (P_R R_a(q), P_t); its S = (e_a, 0) and
             // c_J = 0 are constant, written once by `Data::new`.
-            // One shared argument reduction for both (std's `sin_cos` reduces twice).
-            let (sin, cos) = libm::sincos(q[joint.q_start]);
+            let (sin, cos) = (data.q_sin[joint.q_start], data.q_cos[joint.q_start]);
             let offset = &tree.carrier_offset[j];
             let translation_only = tree.carrier_offset_is_translation[j];
             let local = Transform {

@@ -53,6 +53,9 @@ pub struct Data {
     /// The configuration of the last pass that placed the bodies in ground (len nq): conditional
     /// and moving path points read their coordinates from it.
     pub(crate) q: Vec<f64>,
+    /// sin and cos of every entry of the configuration of the last kinematics pass (len nq).
+    pub(crate) q_sin: Vec<f64>,
+    pub(crate) q_cos: Vec<f64>,
     /// Buffers for muscle paths: active points, wrapping, the path's vertices.
     pub(crate) path_workspace: crate::kinematics::PathWorkspace,
 }
@@ -99,6 +102,8 @@ impl Data {
                 nalgebra::DMatrix::zeros(3, model.nv()),
             ],
             q: model.default_configuration(),
+            q_sin: vec![0.0; model.nq()],
+            q_cos: vec![1.0; model.nq()],
             path_workspace: crate::kinematics::PathWorkspace::new(model),
         }
     }

@@ -9,11 +9,14 @@ mod force;
 mod inertia;
 mod motion;
 mod transform;
+mod trig;
 
 pub use force::Force;
 pub use inertia::SpatialInertia;
 pub use motion::Motion;
 pub use transform::Transform;
+
+pub(crate) use trig::sin_cos_all;
 
 /// A 3-vector of `f64` (m, m/s, rad/s, ... as the context says).
 pub type Vec3 = nalgebra::Vector3<f64>;
