@@ -6,10 +6,15 @@
 Makes (once) a venv in a temporary folder with `pip install opensim` and re-runs itself there,
 builds `borelli` in release, and runs the same setup (`subject01_Setup_InverseDynamics.xml`, with
 `OutputReference/subject01_walk1_ik.mot` as the coordinates, see FORMATS.md section 6) in both,
-each writing into a temporary folder. Prints, per engine, the best of --repeats wall times for the
-whole run (reading the model and data, filtering, splining, solving, writing) in ms per frame;
-for Borelli also the solve alone as it reports it; and the largest difference between the two
-outputs as a fraction of each column's range.
+each writing into a temporary folder. Prints, per engine, the best of --repeats times of the
+whole run (reading the model and data, filtering, splining, solving, writing) in ms per frame,
+and the largest difference between the two outputs as a fraction of each column's range.
+
+OpenSim's tool is timed in process (constructed, model read and run inside the timer, Python's
+import of OpenSim outside). Borelli is timed three ways: the whole process from Python (its start
+included), in process (the command's own `run_ms_per_frame`, from entering `id` to the output
+written: the like-for-like measure), and the solve alone (`ms_per_frame`). The ratio to OpenSim
+is printed for the first two.
 """
 
 import argparse
@@ -48,7 +53,7 @@ def read_sto(path):
 
 
 def run_borelli(binary, setup, coordinates, out_dir, repeats):
-    best, solve_ms, frames = float("inf"), None, None
+    best, in_process_ms, solve_ms, frames = float("inf"), float("inf"), float("inf"), None
     output = out_dir / "borelli_id.sto"
     for _ in range(repeats):
         t0 = time.perf_counter()
@@ -59,8 +64,9 @@ def run_borelli(binary, setup, coordinates, out_dir, repeats):
         best = min(best, time.perf_counter() - t0)
         report = json.loads(done.stdout)
         frames = report["frames"]
-        solve_ms = min(solve_ms or float("inf"), report["ms_per_frame"])
-    return best, solve_ms, frames, output
+        in_process_ms = min(in_process_ms, report["run_ms_per_frame"])
+        solve_ms = min(solve_ms, report["ms_per_frame"])
+    return best, in_process_ms, solve_ms, frames, output
 
 
 def run_opensim(setup, coordinates, out_dir, repeats):
@@ -107,7 +113,7 @@ def main():
 
     with tempfile.TemporaryDirectory() as tmp:
         out_dir = Path(tmp)
-        b_wall, b_solve, frames, b_out = run_borelli(binary, setup, coordinates, out_dir, args.repeats)
+        b_wall, b_run, b_solve, frames, b_out = run_borelli(binary, setup, coordinates, out_dir, args.repeats)
         o_wall, o_out = run_opensim(setup, coordinates, out_dir, args.repeats)
         ours, theirs = read_sto(b_out), read_sto(o_out)
         worst = []
@@ -120,8 +126,11 @@ def main():
         worst.sort(reverse=True)
 
     print(f"gait2354 walk, {frames} frames, best of {args.repeats}")
-    print(f"  Borelli  whole run {1e3 * b_wall / frames:8.3f} ms per frame  (solve alone {b_solve:.3f} ms per frame)")
-    print(f"  OpenSim  whole run {1e3 * o_wall / frames:8.3f} ms per frame  (InverseDynamicsTool.run, in process)")
+    o_ms, b_ms = 1e3 * o_wall / frames, 1e3 * b_wall / frames
+    print(f"  OpenSim  in process     {o_ms:8.3f} ms per frame  (InverseDynamicsTool constructed and run)")
+    print(f"  Borelli  in process     {b_run:8.3f} ms per frame  {o_ms / b_run:5.1f}x  (setup read to output written)")
+    print(f"  Borelli  whole process  {b_ms:8.3f} ms per frame  {o_ms / b_ms:5.1f}x  (process start included)")
+    print(f"  Borelli  solve alone    {b_solve:8.3f} ms per frame")
     print("  largest differences, % of the column's range:")
     for fraction, label in worst[:5]:
         print(f"    {label:>26} {100 * fraction:.6f} %")

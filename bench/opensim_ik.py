@@ -8,11 +8,14 @@ Makes (once) a venv in a temporary folder (`$BORELLI_OPENSIM_VENV`, default
 `borelli` binary in release, copies the walk's IK setup, model and markers
 (../shared/fixtures/opensim/gait2354) into a scratch folder, and times, `--repeats` times each:
 
-- `borelli ik --setup subject01_Setup_IK.xml` (the whole command: reading the files, solving every
-  frame, writing the .mot and the marker errors), and the solve alone as Borelli reports it;
-- OpenSim's `InverseKinematicsTool(setup).run()` on the same setup.
+- `borelli ik --setup subject01_Setup_IK.xml` three ways: the whole process from Python (its start
+  included), in process as the command reports it (`run_ms_per_frame`: reading the files, solving
+  every frame, writing the .mot and the marker errors), and the solve alone (`ms_per_frame`);
+- OpenSim's `InverseKinematicsTool(setup).run()` on the same setup, in process (`run()` reads the
+  model and markers and writes the motion).
 
-Prints the best time per frame of each, and the largest difference between the two motions, per
+Prints the best time per frame of each, the ratios of OpenSim's to Borelli's in process and whole
+process, and the largest difference between the two motions, per
 coordinate, in degrees (m for translations). Nothing is written in the repository.
 """
 
@@ -64,7 +67,7 @@ def read_mot(path):
 
 
 def time_borelli(binary, folder, out, repeats):
-    best_total, best_solve, frames = float("inf"), float("inf"), 0
+    best_total, best_run, best_solve, frames = float("inf"), float("inf"), float("inf"), 0
     for _ in range(repeats):
         started = time.perf_counter()
         done = subprocess.run(
@@ -76,8 +79,9 @@ def time_borelli(binary, folder, out, repeats):
         report = json.loads(done.stdout)
         frames = report["frames"]
         best_total = min(best_total, total)
+        best_run = min(best_run, report["run_ms_per_frame"])
         best_solve = min(best_solve, report["ms_per_frame"])
-    return frames, 1e3 * best_total / frames, best_solve
+    return frames, 1e3 * best_total / frames, best_run, best_solve
 
 
 @contextlib.contextmanager
@@ -130,11 +134,13 @@ def main():
         for name in FILES:
             (folder / name).write_bytes((source / name).read_bytes())
         ours, theirs = folder / "borelli_ik.mot", folder / "opensim_ik.mot"
-        frames, borelli_ms, solve_ms = time_borelli(binary, folder, ours, args.repeats)
+        frames, borelli_ms, run_ms, solve_ms = time_borelli(binary, folder, ours, args.repeats)
         opensim_ms = time_opensim(folder, theirs, args.repeats)
         print(f"gait2354 walk, {frames} frames, best of {args.repeats}")
-        print(f"  Borelli ik --setup  {borelli_ms:8.3f} ms/frame (whole command; solve {solve_ms:.3f})")
-        print(f"  OpenSim 4.6 IK tool {opensim_ms:8.3f} ms/frame (tool.run())")
+        print(f"  OpenSim 4.6 IK tool      {opensim_ms:8.3f} ms/frame (tool.run(), in process)")
+        print(f"  Borelli in process       {run_ms:8.3f} ms/frame {opensim_ms / run_ms:5.1f}x")
+        print(f"  Borelli whole process    {borelli_ms:8.3f} ms/frame {opensim_ms / borelli_ms:5.1f}x")
+        print(f"  Borelli solve alone      {solve_ms:8.3f} ms/frame")
         labels_ours, rows_ours = read_mot(ours)
         labels_theirs, rows_theirs = read_mot(theirs)
         print("largest difference per coordinate (deg, m for translations):")

@@ -18,6 +18,9 @@ use crate::output::{json_num, num, progress_bar, write_atomic, GlobalArgs, Repor
 
 /// Runs the trial the flags describe and prints the summary.
 pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
+    // The whole run, setup read to output written, is timed in process as OpenSim's
+    // InverseDynamicsTool is timed from Python (bench/opensim_id.py), without the process start.
+    let run_start = Instant::now();
     let (trial, output, source) = match &args.setup {
         Some(setup) => {
             let run = IdSetupTrial::read(setup, args.coordinates.as_deref(), &args.c3d.settings())
@@ -106,12 +109,21 @@ pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
         }
         write_atomic(path, write_storage(&table, 8).as_bytes())?;
     }
+    let run_elapsed = run_start.elapsed().as_secs_f64();
 
     let ms_per_frame = 1e3 * elapsed / frames as f64;
+    let run_ms_per_frame = 1e3 * run_elapsed / frames as f64;
     let times = table.times();
     let mut header = Table::new(
         format!("inverse dynamics of {source}"),
-        &["frames", "first s", "last s", "ms per frame", "written to"],
+        &[
+            "frames",
+            "first s",
+            "last s",
+            "ms per frame",
+            "whole run, ms per frame",
+            "written to",
+        ],
     );
     let written = output
         .as_ref()
@@ -121,6 +133,7 @@ pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
         num(times[0], 6),
         num(times[frames - 1], 6),
         num(ms_per_frame, 3),
+        num(run_ms_per_frame, 3),
         written,
     ]);
     let mut peaks = Table::new(
@@ -154,6 +167,7 @@ pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
         "first_time_s": json_num(times[0]),
         "last_time_s": json_num(times[frames - 1]),
         "ms_per_frame": json_num(ms_per_frame),
+        "run_ms_per_frame": json_num(run_ms_per_frame),
         "output": output.as_ref().map(|p| Value::String(p.display().to_string())),
         "peaks": Value::Object(peaks_json),
     });

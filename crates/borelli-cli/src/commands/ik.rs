@@ -480,6 +480,7 @@ fn run_setup(
     c3d: &C3dArgs,
     global: &GlobalArgs,
 ) -> Result<()> {
+    let run_start = Instant::now();
     let setup = read_ik_setup_file(setup_path)?;
     let motion_path = output
         .map(Path::to_path_buf)
@@ -519,13 +520,17 @@ fn run_setup(
         &source,
         &motion_path,
         &errors_path,
-        elapsed,
+        Timing {
+            run_start,
+            solve_s: elapsed,
+        },
         global,
     )
 }
 
 /// `MODEL --markers`: the trial with flags, written to --output.
 fn run_markers(markers_path: &Path, args: &IkArgs, global: &GlobalArgs) -> Result<()> {
+    let run_start = Instant::now();
     let model_path = &args.model.model;
     if !model_path.to_ascii_lowercase().ends_with(".osim") {
         bail!("--markers needs an OpenSim model (.osim) for MODEL, not '{model_path}'");
@@ -582,7 +587,10 @@ fn run_markers(markers_path: &Path, args: &IkArgs, global: &GlobalArgs) -> Resul
         &source,
         &motion_path,
         &errors_path,
-        elapsed,
+        Timing {
+            run_start,
+            solve_s: elapsed,
+        },
         global,
     )
 }
@@ -602,6 +610,13 @@ fn warn_model(model: &OsimModel, global: &GlobalArgs) {
     }
 }
 
+/// When the subcommand was entered, so that the whole run, files read to files written, is timed
+/// in process as bench/opensim_ik.py times OpenSim's tool; and how long the solve took (s).
+struct Timing {
+    run_start: Instant,
+    solve_s: f64,
+}
+
 /// Writes the motion and the marker errors, and prints the summary.
 fn finish(
     model: &OsimModel,
@@ -609,7 +624,7 @@ fn finish(
     source: &str,
     motion_path: &Path,
     errors_path: &Path,
-    elapsed: f64,
+    timing: Timing,
     global: &GlobalArgs,
 ) -> Result<()> {
     write_atomic(
@@ -620,8 +635,10 @@ fn finish(
         errors_path,
         write_storage(&trial.marker_errors()?, 8).as_bytes(),
     )?;
+    let run_elapsed = timing.run_start.elapsed().as_secs_f64();
     let frames = trial.frames.len();
-    let ms_per_frame = 1e3 * elapsed / frames as f64;
+    let ms_per_frame = 1e3 * timing.solve_s / frames as f64;
+    let run_ms_per_frame = 1e3 * run_elapsed / frames as f64;
     let max_error = trial.frames.iter().map(|f| f.max_error).fold(0.0, f64::max);
     let worst = trial.worst_frame();
     let unconverged: Vec<f64> = trial
@@ -638,6 +655,10 @@ fn finish(
     summary.push(vec!["markers used".into(), trial.markers.len().to_string()]);
     summary.push(vec!["frames".into(), frames.to_string()]);
     summary.push(vec!["ms per frame".into(), num(ms_per_frame, 2)]);
+    summary.push(vec![
+        "whole run, ms per frame".into(),
+        num(run_ms_per_frame, 2),
+    ]);
     summary.push(vec![
         "rms marker error (mm)".into(),
         num(1e3 * trial.rms_error(), 2),
@@ -675,6 +696,7 @@ fn finish(
             "markers": trial.markers,
             "frames": frames,
             "ms_per_frame": json_num(ms_per_frame),
+            "run_ms_per_frame": json_num(run_ms_per_frame),
             "rms_marker_error_m": json_num(trial.rms_error()),
             "max_marker_error_m": json_num(max_error),
             "worst_frame": worst.map(|w| json!({
