@@ -206,6 +206,28 @@ fn storage_errors_name_the_line_and_what_was_expected() {
         "{e}"
     );
 
+    // A number followed by anything but whitespace is not a number.
+    for bad in [" 12.0x", " 12.0e", " 12,0", " 1.2.0", " +-12"] {
+        let e = mot_error(" 12.0", bad);
+        assert_eq!(e.location().line_column, Some((10, 13)), "{bad}: {e}");
+        assert!(
+            e.to_string().contains("a number for column 'knee_angle_r'")
+                && e.to_string().contains(&format!("'{}'", bad.trim())),
+            "{bad}: {e}"
+        );
+    }
+
+    let e = mot_error("0.01000000\t", "0.01s\t");
+    assert_eq!(e.location().line_column, Some((10, 1)));
+    assert!(
+        e.to_string().contains("a time in seconds, found '0.01s'"),
+        "{e}"
+    );
+
+    let e = mot_error("0.01000000\t", "inf\t");
+    assert_eq!(e.location().line_column, Some((10, 1)));
+    assert!(e.to_string().contains("a finite time"), "{e}");
+
     let e = mot_error("\t 1.1\n", "\n");
     assert_eq!(line_of(&e), 10);
     assert!(

@@ -22,18 +22,30 @@ pub struct CubicSpline {
     curvature: Vec<f64>,
 }
 
-impl CubicSpline {
-    /// The natural cubic spline through `(x[i], y[i])`; `x` strictly increasing, both finite and of
-    /// the same length, at least 2 knots (two give the straight line).
-    pub fn interpolate(x: &[f64], y: &[f64]) -> Result<CubicSpline, MotionError> {
+/// The natural cubic spline's tridiagonal system for one set of knots, eliminated once (the
+/// Thomas algorithm's forward sweep of the matrix): every column of a table sampled at the same
+/// times is then fitted by a sweep of its right-hand side and a back substitution
+/// ([`CubicKnots::interpolate`]), as [`super::QuinticKnots`] does for the quintic spline.
+///
+/// ```
+/// use borelli_core::motion::CubicKnots;
+/// let knots = CubicKnots::new(&[0.0, 1.0, 2.0]).unwrap();
+/// let s = knots.interpolate(&[0.0, 2.0, 4.0]).unwrap();
+/// assert!((s.evaluate(0.25) - 0.5).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct CubicKnots {
+    x: Vec<f64>,
+    /// Per interior unknown `k` (knot `k + 1`): the eliminated row's pivot and its upper entry
+    /// divided by the pivot.
+    pivot: Vec<f64>,
+    upper: Vec<f64>,
+}
+
+impl CubicKnots {
+    /// The system for knots `x`: finite, strictly increasing, at least 2.
+    pub fn new(x: &[f64]) -> Result<CubicKnots, MotionError> {
         let n = x.len();
-        if y.len() != n {
-            return Err(MotionError::WrongLength {
-                what: "spline ordinates",
-                expected: n,
-                found: y.len(),
-            });
-        }
         if n < 2 {
             return Err(MotionError::NotEnoughSamples {
                 what: "a cubic spline",
@@ -41,9 +53,8 @@ impl CubicSpline {
                 found: n,
             });
         }
-        for (i, (&xi, &yi)) in x.iter().zip(y).enumerate() {
+        for (i, &xi) in x.iter().enumerate() {
             finite("spline abscissa", xi)?;
-            finite("spline ordinate", yi)?;
             if i > 0 && xi <= x[i - 1] {
                 return Err(MotionError::NotIncreasing {
                     index: i,
@@ -51,36 +62,81 @@ impl CubicSpline {
                 });
             }
         }
+        // Interior unknowns m_1 … m_{n−2}.
+        let m = n.saturating_sub(2);
+        let h = |i: usize| x[i + 1] - x[i];
+        let (mut pivot, mut upper) = (Vec::with_capacity(m), Vec::with_capacity(m));
+        for k in 0..m {
+            let i = k + 1;
+            let (lower, diagonal) = (h(i - 1), 2.0 * (h(i - 1) + h(i)));
+            let prev_upper = if k == 0 { 0.0 } else { upper[k - 1] };
+            let p = diagonal - lower * prev_upper;
+            pivot.push(p);
+            upper.push(h(i) / p);
+        }
+        Ok(CubicKnots {
+            x: x.to_vec(),
+            pivot,
+            upper,
+        })
+    }
+
+    /// The natural cubic spline through `(x[i], y[i])` for these knots `x`; `y` finite, one
+    /// value per knot.
+    pub fn interpolate(&self, y: &[f64]) -> Result<CubicSpline, MotionError> {
+        let (x, n) = (&self.x, self.x.len());
+        if y.len() != n {
+            return Err(MotionError::WrongLength {
+                what: "spline ordinates",
+                expected: n,
+                found: y.len(),
+            });
+        }
+        for &yi in y {
+            finite("spline ordinate", yi)?;
+        }
+        // The sweep leaves each right-hand side in `curvature[k + 1]`; the back substitution
+        // turns them into the knots' second derivatives, m_0 = m_{n−1} = 0 staying.
         let mut curvature = vec![0.0; n];
-        if n > 2 {
-            // Interior unknowns m_1 … m_{n−2}: forward sweep, then back substitution.
-            let h = |i: usize| x[i + 1] - x[i];
-            let slope = |i: usize| (y[i + 1] - y[i]) / h(i);
-            let m = n - 2;
-            let (mut upper, mut rhs) = (vec![0.0; m], vec![0.0; m]);
-            for k in 0..m {
-                let i = k + 1;
-                let (lower, diagonal) = (h(i - 1), 2.0 * (h(i - 1) + h(i)));
-                let r = 6.0 * (slope(i) - slope(i - 1));
-                let (prev_upper, prev_rhs) = if k == 0 {
-                    (0.0, 0.0)
-                } else {
-                    (upper[k - 1], rhs[k - 1])
-                };
-                let pivot = diagonal - lower * prev_upper;
-                upper[k] = h(i) / pivot;
-                rhs[k] = (r - lower * prev_rhs) / pivot;
+        let m = self.pivot.len();
+        if m > 0 {
+            // Knot i = k + 1 with its intervals i − 1 and i; each slope is carried to the next knot.
+            let mut before = (x[1] - x[0], (y[1] - y[0]) / (x[1] - x[0]));
+            let mut prev_rhs = 0.0;
+            for (k, (xs, ys)) in x.windows(2).zip(y.windows(2)).skip(1).enumerate() {
+                let h = xs[1] - xs[0];
+                let slope = (ys[1] - ys[0]) / h;
+                let r = 6.0 * (slope - before.1);
+                prev_rhs = (r - before.0 * prev_rhs) / self.pivot[k];
+                curvature[k + 1] = prev_rhs;
+                before = (h, slope);
             }
             for k in (0..m).rev() {
-                let next = if k + 1 < m { curvature[k + 2] } else { 0.0 };
-                curvature[k + 1] = rhs[k] - upper[k] * next;
+                let next = curvature[k + 2];
+                curvature[k + 1] -= self.upper[k] * next;
             }
         }
         Ok(CubicSpline {
-            x: x.to_vec(),
+            x: x.clone(),
             y: y.to_vec(),
             curvature,
         })
+    }
+}
+
+impl CubicSpline {
+    /// The natural cubic spline through `(x[i], y[i])`; `x` strictly increasing, both finite and of
+    /// the same length, at least 2 knots (two give the straight line). Columns sharing their
+    /// knots are fitted faster by one [`CubicKnots`].
+    pub fn interpolate(x: &[f64], y: &[f64]) -> Result<CubicSpline, MotionError> {
+        if y.len() != x.len() {
+            return Err(MotionError::WrongLength {
+                what: "spline ordinates",
+                expected: x.len(),
+                found: y.len(),
+            });
+        }
+        CubicKnots::new(x)?.interpolate(y)
     }
 
     /// The value at `t`; outside the knots, the end interval's cubic continued.
@@ -125,6 +181,60 @@ mod tests {
         let s = CubicSpline::interpolate(&x, &y).unwrap();
         assert!((s.evaluate(0.505) - 0.505f64.exp()).abs() < 1e-9);
         assert_eq!((s.curvature[0], s.curvature[100]), (0.0, 0.0));
+    }
+
+    #[test]
+    fn shared_knots_fit_each_column_as_its_own_spline_would() {
+        let x: Vec<f64> = (0..40)
+            .map(|i| 0.0017 * i as f64 + 1e-4 * (i % 2) as f64)
+            .collect();
+        let knots = CubicKnots::new(&x).unwrap();
+        for phase in [0.0, 0.7, 2.1] {
+            let y: Vec<f64> = x.iter().map(|t| (30.0 * t + phase).sin()).collect();
+            let (alone, shared) = (
+                CubicSpline::interpolate(&x, &y).unwrap(),
+                knots.interpolate(&y).unwrap(),
+            );
+            let m = reference_curvature(&x, &y);
+            for (a, b) in shared.curvature.iter().zip(&m) {
+                assert!((a - b).abs() < 1e-9 * (1.0 + b.abs()), "{a} vs {b}");
+            }
+            assert_eq!(alone, shared);
+        }
+        assert!(knots.interpolate(&[1.0; 39]).is_err());
+        assert!(knots.interpolate(&[f64::NAN; 40]).is_err());
+    }
+
+    /// The natural spline's second derivatives by dense Gaussian elimination of the full
+    /// system, as a reference for the banded sweep.
+    fn reference_curvature(x: &[f64], y: &[f64]) -> Vec<f64> {
+        let n = x.len();
+        let mut a = vec![vec![0.0; n + 1]; n];
+        a[0][0] = 1.0;
+        a[n - 1][n - 1] = 1.0;
+        for i in 1..n - 1 {
+            let (h0, h1) = (x[i] - x[i - 1], x[i + 1] - x[i]);
+            a[i][i - 1] = h0;
+            a[i][i] = 2.0 * (h0 + h1);
+            a[i][i + 1] = h1;
+            a[i][n] = 6.0 * ((y[i + 1] - y[i]) / h1 - (y[i] - y[i - 1]) / h0);
+        }
+        for col in 0..n {
+            let (above, below) = a.split_at_mut(col + 1);
+            let pivot_row = &above[col];
+            for row in below {
+                let f = row[col] / pivot_row[col];
+                for (v, p) in row.iter_mut().zip(pivot_row).skip(col) {
+                    *v -= f * p;
+                }
+            }
+        }
+        let mut m = vec![0.0; n];
+        for row in (0..n).rev() {
+            let tail: f64 = (row + 1..n).map(|k| a[row][k] * m[k]).sum();
+            m[row] = (a[row][n] - tail) / a[row][row];
+        }
+        m
     }
 
     #[test]

@@ -20,7 +20,7 @@ mod trajectory;
 
 pub use cartesian::{CartesianOffsets, CartesianSamples, PlanarPose};
 pub use constant_acceleration::{acceleration_from_velocity_change, ConstantAcceleration};
-pub use cubic_spline::CubicSpline;
+pub use cubic_spline::{CubicKnots, CubicSpline};
 pub use cycloidal::Cycloidal;
 pub use error::MotionError;
 pub use filter::{butterworth_lowpass, effective_cutoff, pad_mirrored};

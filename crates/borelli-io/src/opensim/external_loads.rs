@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use borelli_core::motion::CubicSpline;
+use borelli_core::motion::{CubicKnots, CubicSpline, MotionError};
 use borelli_core::spatial::Vec3;
 
 use super::error::OpenSimFileError;
@@ -169,6 +169,8 @@ impl LoadData {
     /// each column the forces use instead of linearly (FORMATS.md §4).
     pub fn with_cubic_splines(mut self) -> Result<LoadData, OpenSimFileError> {
         let mut splines = vec![None; self.table.columns().len()];
+        // Every column shares the table's times: one elimination of the spline's system.
+        let mut knots = None;
         for bound in &self.forces {
             for columns in [
                 bound.force_columns,
@@ -180,19 +182,21 @@ impl LoadData {
             {
                 for column in columns {
                     if splines[column].is_none() {
-                        let values = &self.table.columns()[column];
-                        let spline =
-                            CubicSpline::interpolate(self.table.times(), values).map_err(|e| {
-                                OpenSimFileError::Invalid {
-                                    at: Location::file(self.origin.clone()),
-                                    expected: format!(
-                                        "a column '{}' a cubic spline can interpolate",
-                                        self.table.labels()[column]
-                                    ),
-                                    found: e.to_string(),
-                                }
-                            })?;
-                        splines[column] = Some(spline);
+                        let invalid = |e: MotionError| OpenSimFileError::Invalid {
+                            at: Location::file(self.origin.clone()),
+                            expected: format!(
+                                "a column '{}' a cubic spline can interpolate",
+                                self.table.labels()[column]
+                            ),
+                            found: e.to_string(),
+                        };
+                        if knots.is_none() {
+                            knots = Some(CubicKnots::new(self.table.times()).map_err(invalid)?);
+                        }
+                        if let Some(knots) = &knots {
+                            let values = &self.table.columns()[column];
+                            splines[column] = Some(knots.interpolate(values).map_err(invalid)?);
+                        }
                     }
                 }
             }
@@ -293,11 +297,11 @@ pub fn read_external_loads_str(
             let item = format!("external force '{name}'");
             let frame = |tag| {
                 xml.text_of(element, tag)
-                    .map_or_else(|| "ground".to_string(), |(_, t)| t)
+                    .map_or_else(|| "ground".to_string(), |(_, t)| t.into_owned())
             };
             let identifier = |tag| {
                 xml.text_of(element, tag)
-                    .map(|(_, t)| t)
+                    .map(|(_, t)| t.into_owned())
                     .filter(|t| t != "Unassigned")
             };
             let disabled = xml.flag(element, "isDisabled")?.unwrap_or(false);

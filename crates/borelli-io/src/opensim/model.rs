@@ -719,7 +719,7 @@ impl<'x, 'a> Reader<'x, 'a> {
                 let text = |tag: &str| {
                     self.xml
                         .text_of(constraint, tag)
-                        .map_or_else(|| "?".to_string(), |(_, t)| t)
+                        .map_or_else(|| "?".to_string(), |(_, t)| t.into_owned())
                 };
                 format!(
                     "is not enforced: dependent coordinate '{}' moves independently of '{}' \
@@ -738,7 +738,7 @@ impl<'x, 'a> Reader<'x, 'a> {
         let name = self.name(node)?;
         self.place(&name, node);
         let socket = match self.xml.text_of(node, "socket_parent_frame") {
-            Some((_, s)) => s,
+            Some((_, s)) => s.into_owned(),
             None => self.xml.required(node, "body", "a marker")?,
         };
         let (body, pose) = self.frame_in_body(&format!("/markerset/{name}"), &socket, node)?;

@@ -179,7 +179,7 @@ fn coordinate_target(xml: &Xml, task: Node) -> Result<CoordinateTarget, OpenSimF
     let Some((element, value_type)) = xml.text_of(task, "value_type") else {
         return Ok(CoordinateTarget::DefaultValue);
     };
-    match value_type.as_str() {
+    match &*value_type {
         "default_value" => Ok(CoordinateTarget::DefaultValue),
         "manual_value" => Ok(CoordinateTarget::ManualValue(
             xml.number(task, "value")?.unwrap_or(0.0),

@@ -5,7 +5,7 @@ use std::fmt::Write;
 use std::path::Path;
 
 use super::error::{OpenSimFileError, TableError};
-use super::text::{end_of, found, lines, number, read_text, Line};
+use super::text::{end_of, found, lines, read_text, Line};
 use super::trc::is_c3d;
 use crate::c3d::{read_c3d_file, C3dSettings};
 
@@ -388,28 +388,59 @@ pub fn read_storage_str(text: &str, origin: &str) -> Result<Table, OpenSimFileEr
             });
         }
     }
-    let mut times = Vec::new();
-    let mut columns = vec![Vec::new(); labels.len()];
+    // nRows, when given, sizes the columns; it is checked against the rows below.
+    let capacity = declared_rows
+        .as_ref()
+        .map_or(0, |(n, _)| (*n).min(text.len()));
+    let mut times = Vec::with_capacity(capacity);
+    // Not `vec![…; n]`: a cloned Vec does not keep its capacity.
+    let mut columns: Vec<Vec<f64>> = (0..labels.len())
+        .map(|_| Vec::with_capacity(capacity))
+        .collect();
     for line in lines.filter(|l| !l.text.trim().is_empty()) {
-        // Byte-wise: a row is ASCII numbers between tabs or spaces.
-        let mut fields = line.text.split_ascii_whitespace();
-        let time_field = fields.next().unwrap_or(line.text);
-        let time = number(&line, origin, time_field, || {
-            "a time in seconds".to_string()
-        })?;
-        if !time.is_finite() || times.last().is_some_and(|&last| time < last) {
-            return Err(OpenSimFileError::Invalid {
-                at: line.at(origin, time_field),
-                expected: "a finite time no earlier than the row above".to_string(),
-                found: found(time_field),
-            });
-        }
+        let mut fields = RowNumbers::new(line.text);
+        let time = match fields.next() {
+            Some(Ok(time)) if time.is_finite() && times.last().is_none_or(|&last| time >= last) => {
+                time
+            }
+            Some(Ok(_)) => {
+                let field = line
+                    .text
+                    .split_ascii_whitespace()
+                    .next()
+                    .unwrap_or(line.text);
+                return Err(OpenSimFileError::Invalid {
+                    at: line.at(origin, field),
+                    expected: "a finite time no earlier than the row above".to_string(),
+                    found: found(field),
+                });
+            }
+            other => {
+                // The line is not blank, so it has a first field.
+                let field = match other {
+                    Some(Err(field)) => field,
+                    _ => line.text,
+                };
+                return Err(OpenSimFileError::Invalid {
+                    at: line.at(origin, field),
+                    expected: "a time in seconds".to_string(),
+                    found: found(field),
+                });
+            }
+        };
         times.push(time);
         let mut read = 1;
-        for (field, (label, column)) in fields.by_ref().zip(labels.iter().zip(&mut columns)) {
-            column.push(number(&line, origin, field, || {
-                format!("a number for column '{label}'")
-            })?);
+        for (value, (label, column)) in fields.by_ref().zip(labels.iter().zip(&mut columns)) {
+            match value {
+                Ok(value) => column.push(value),
+                Err(field) => {
+                    return Err(OpenSimFileError::Invalid {
+                        at: line.at(origin, field),
+                        expected: format!("a number for column '{label}'"),
+                        found: found(field),
+                    })
+                }
+            }
             read += 1;
         }
         let extra = fields.count();
@@ -437,6 +468,47 @@ pub fn read_storage_str(text: &str, origin: &str) -> Result<Table, OpenSimFileEr
         columns,
         in_degrees,
     })
+}
+
+/// The whitespace-separated numbers of a data row, each parsed where it lies by `fast-float2`
+/// (Lemire's algorithm, correctly rounded as `str::parse`), so that a row's bytes are walked once,
+/// not first split and then parsed. A field that is not wholly a number is yielded as `Err(field)`.
+struct RowNumbers<'a> {
+    text: &'a str,
+    pos: usize,
+}
+
+impl<'a> RowNumbers<'a> {
+    fn new(text: &'a str) -> RowNumbers<'a> {
+        RowNumbers { text, pos: 0 }
+    }
+}
+
+impl<'a> Iterator for RowNumbers<'a> {
+    type Item = Result<f64, &'a str>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        let bytes = self.text.as_bytes();
+        while self.pos < bytes.len() && bytes[self.pos].is_ascii_whitespace() {
+            self.pos += 1;
+        }
+        if self.pos == bytes.len() {
+            return None;
+        }
+        let start = self.pos;
+        if let Ok((value, used)) = fast_float2::parse_partial::<f64, _>(&bytes[start..]) {
+            let end = start + used;
+            if bytes.get(end).is_none_or(u8::is_ascii_whitespace) {
+                self.pos = end;
+                return Some(Ok(value));
+            }
+        }
+        while self.pos < bytes.len() && !bytes[self.pos].is_ascii_whitespace() {
+            self.pos += 1;
+        }
+        // Both ends are at ASCII bytes (whitespace) or the row's ends: char boundaries.
+        Some(Err(&self.text[start..self.pos]))
+    }
 }
 
 /// The labels of the label row: split on tabs (trimmed, trailing empty fields dropped), or on

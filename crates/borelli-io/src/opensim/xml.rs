@@ -2,6 +2,7 @@
 //! `<OpenSimDocument>`, and reading an element's text as a number, flag or path, with every error
 //! placed in the file.
 
+use std::borrow::Cow;
 use std::cell::OnceCell;
 use std::path::{Path, PathBuf};
 
@@ -69,7 +70,11 @@ impl<'a> Xml<'a> {
     }
 
     /// The trimmed text of child `<tag>` of `node`; `None` when the child is absent or empty.
-    pub fn text_of<'d>(&self, node: Node<'d, 'a>, tag: &str) -> Option<(Node<'d, 'a>, String)> {
+    pub fn text_of<'d>(
+        &self,
+        node: Node<'d, 'a>,
+        tag: &str,
+    ) -> Option<(Node<'d, 'a>, Cow<'d, str>)> {
         let element = child(node, tag)?;
         let text = text(element);
         (!text.is_empty()).then_some((element, text))
@@ -83,7 +88,7 @@ impl<'a> Xml<'a> {
         item: &str,
     ) -> Result<String, OpenSimFileError> {
         self.text_of(node, tag)
-            .map(|(_, text)| text)
+            .map(|(_, text)| text.into_owned())
             .ok_or_else(|| OpenSimFileError::Missing {
                 at: self.at(node),
                 what: format!("<{tag}> of {item}"),
@@ -131,14 +136,18 @@ impl<'a> Xml<'a> {
     /// Child `<tag>` of `node` read as `true` or `false` (any case).
     pub fn flag(&self, node: Node<'_, 'a>, tag: &str) -> Result<Option<bool>, OpenSimFileError> {
         self.text_of(node, tag)
-            .map(|(element, text)| match text.to_ascii_lowercase().as_str() {
-                "true" => Ok(true),
-                "false" => Ok(false),
-                _ => Err(OpenSimFileError::Invalid {
-                    at: self.at(element),
-                    expected: format!("true or false in <{tag}>"),
-                    found: found(&text),
-                }),
+            .map(|(element, text)| {
+                if text.eq_ignore_ascii_case("true") {
+                    Ok(true)
+                } else if text.eq_ignore_ascii_case("false") {
+                    Ok(false)
+                } else {
+                    Err(OpenSimFileError::Invalid {
+                        at: self.at(element),
+                        expected: format!("true or false in <{tag}>"),
+                        found: found(&text),
+                    })
+                }
             })
             .transpose()
     }
@@ -149,7 +158,7 @@ impl<'a> Xml<'a> {
     pub fn path(&self, node: Node<'_, 'a>, tag: &str, base: &Path) -> Option<PathBuf> {
         self.text_of(node, tag)
             .filter(|(_, text)| text != "Unassigned")
-            .map(|(_, text)| base.join(text))
+            .map(|(_, text)| base.join(&*text))
     }
 }
 
@@ -158,14 +167,23 @@ pub(super) fn child<'d, 'a>(node: Node<'d, 'a>, tag: &str) -> Option<Node<'d, 'a
     node.children().find(|c| c.has_tag_name(tag))
 }
 
-/// The text of `node` (every text child, comments left out), trimmed.
-fn text(node: Node) -> String {
-    node.children()
+/// The text of `node` (every text child, comments left out), trimmed: borrowed from the
+/// document when it is one text child, as it is but for elements with comments inside.
+fn text<'d>(node: Node<'d, '_>) -> Cow<'d, str> {
+    let mut texts = node
+        .children()
         .filter(|c| c.is_text())
-        .filter_map(|c| c.text())
-        .collect::<String>()
-        .trim()
-        .to_string()
+        .filter_map(|c| c.text());
+    match (texts.next(), texts.next()) {
+        (None, _) => Cow::Borrowed(""),
+        (Some(only), None) => Cow::Borrowed(only.trim()),
+        (Some(first), Some(second)) => {
+            let mut all = String::from(first);
+            all.push_str(second);
+            all.extend(texts);
+            Cow::Owned(all.trim().to_string())
+        }
+    }
 }
 
 /// The folder against which the relative paths of the file at `path` resolve.
