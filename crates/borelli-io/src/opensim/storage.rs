@@ -400,7 +400,9 @@ pub fn read_storage_str(text: &str, origin: &str) -> Result<Table, OpenSimFileEr
     for line in lines.filter(|l| !l.text.trim().is_empty()) {
         let mut fields = RowNumbers::new(line.text);
         let time = match fields.next() {
-            Some(Ok(time)) if time.is_finite() && times.last().is_none_or(|&last| time >= last) => {
+            Some(Ok(time))
+                if time.is_finite() && !times.last().is_some_and(|&last| time < last) =>
+            {
                 time
             }
             Some(Ok(_)) => {
@@ -498,7 +500,7 @@ impl<'a> Iterator for RowNumbers<'a> {
         let start = self.pos;
         if let Ok((value, used)) = fast_float2::parse_partial::<f64, _>(&bytes[start..]) {
             let end = start + used;
-            if bytes.get(end).is_none_or(u8::is_ascii_whitespace) {
+            if end == bytes.len() || bytes[end].is_ascii_whitespace() {
                 self.pos = end;
                 return Some(Ok(value));
             }
