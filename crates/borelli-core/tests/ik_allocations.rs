@@ -45,3 +45,71 @@ fn a_solve_on_a_prepared_workspace_allocates_nothing() {
         assert!(allocations() > after);
     }
 }
+
+/// A coupled coordinate's elimination (its column carried to its root's, its value set after
+/// each step) allocates nothing either.
+#[test]
+fn a_solve_with_a_coupler_allocates_nothing() {
+    use borelli_core::model::{
+        BodySpec, CoordinateFunction, CoordinateSpec, CouplerSpec, JointKind, JointSpec,
+        ModelBuilder,
+    };
+    use borelli_core::spatial::{Mat3, Transform, Vec3};
+    let mut b = ModelBuilder::new("coupled pair");
+    for name in ["upper", "fore"] {
+        b.add_body(BodySpec {
+            name: name.into(),
+            mass: 1.0,
+            centre_of_mass: Vec3::zeros(),
+            inertia: Mat3::identity() * 0.01,
+        });
+    }
+    b.add_joint(
+        JointSpec::new(
+            "shoulder",
+            JointKind::Revolute { axis: Vec3::z() },
+            "ground",
+            "upper",
+        )
+        .with_coordinates(vec![CoordinateSpec::unbounded("shoulder")]),
+    );
+    b.add_joint(
+        JointSpec::new(
+            "elbow",
+            JointKind::Revolute { axis: Vec3::y() },
+            "upper",
+            "fore",
+        )
+        .at(Transform::from_translation(Vec3::new(0.3, 0.0, 0.0)))
+        .with_coordinates(vec![CoordinateSpec::unbounded("elbow")]),
+    );
+    b.add_coupler(CouplerSpec {
+        name: "shoulder_follows_elbow".into(),
+        dependent: "shoulder".into(),
+        independent: "elbow".into(),
+        function: CoordinateFunction::SimmSpline {
+            x: vec![-1.0, 0.0, 1.0, 2.0],
+            y: vec![0.1, 0.0, 0.4, 0.2],
+        },
+    });
+    let model = b.build().unwrap();
+    let mut data = Data::new(&model);
+    let mut q = vec![0.0, 0.9];
+    model.enforce_couplers(&mut q);
+    forward_kinematics(&model, &mut data, &q).unwrap();
+    let hand = Vec3::new(0.25, 0.0, 0.05);
+    let targets = [IkTarget::point(
+        BodyId(2),
+        hand,
+        point_position(&data, BodyId(2), &hand),
+    )];
+    let mut ws = IkWorkspace::new(&model, targets.len());
+    let start = model.default_configuration();
+    let before = allocations();
+    let report =
+        inverse_kinematics(&model, &mut ws, &targets, &start, &IkSettings::default()).unwrap();
+    let (iterations, elbow) = (report.iterations, report.q[1]);
+    assert_eq!(allocations() - before, 0, "{iterations} iterations");
+    assert!(iterations > 0);
+    assert!((elbow - 0.9).abs() < 1e-8, "{elbow}");
+}

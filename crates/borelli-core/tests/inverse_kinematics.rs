@@ -919,3 +919,168 @@ fn settings_deserialize_with_defaults_and_reject_unknown_fields() {
     let unknown = MapDeserializer::<_, Error>::new(vec![("no_such_setting", 1u64)].into_iter());
     assert!(IkSettings::deserialize(unknown).is_err());
 }
+
+/// A spatial three-link chain whose first joint follows the second, `q1 = 0.3 q2 + 0.1`, and whose
+/// third follows the first through a spline (a chain of couplers listed out of order), with a
+/// point on each of the last two bodies.
+fn coupled_chain() -> Model {
+    use borelli_core::model::{CoordinateFunction, CouplerSpec};
+    let mut b = ModelBuilder::new("coupled chain");
+    for name in ["a", "b", "c"] {
+        b.add_body(BodySpec {
+            name: name.into(),
+            mass: 1.0,
+            centre_of_mass: Vec3::new(0.1, 0.0, 0.0),
+            inertia: Mat3::identity() * 0.01,
+        });
+    }
+    let joint = |name: &str, axis: Vec3, parent: &str, child: &str, x: f64| {
+        JointSpec::new(name, JointKind::Revolute { axis }, parent, child)
+            .at(Transform::from_translation(Vec3::new(x, 0.0, 0.0)))
+            .with_coordinates(vec![CoordinateSpec::new(name, [-3.0, 3.0])])
+    };
+    b.add_joint(joint("q1", Vec3::z(), "ground", "a", 0.0));
+    b.add_joint(joint("q2", Vec3::z(), "a", "b", 0.3));
+    b.add_joint(joint("q3", Vec3::y(), "b", "c", 0.25));
+    b.add_coupler(CouplerSpec {
+        name: "third_follows_first".into(),
+        dependent: "q3".into(),
+        independent: "q1".into(),
+        function: CoordinateFunction::SimmSpline {
+            x: vec![-1.0, 0.0, 0.5, 1.0, 2.0],
+            y: vec![0.2, -0.1, 0.4, 0.3, 0.9],
+        },
+    });
+    b.add_coupler(CouplerSpec {
+        name: "first_follows_second".into(),
+        dependent: "q1".into(),
+        independent: "q2".into(),
+        function: CoordinateFunction::Linear {
+            slope: 0.3,
+            intercept: 0.1,
+        },
+    });
+    for (name, body, x) in [
+        ("on_b", "b", Vec3::new(0.2, 0.05, 0.0)),
+        ("tip", "c", Vec3::new(0.2, 0.0, 0.03)),
+    ] {
+        b.add_point(PointSpec {
+            name: name.into(),
+            body: body.into(),
+            location: x,
+            kind: PointKind::Marker,
+        });
+    }
+    b.build().unwrap()
+}
+
+fn spline_of_chain(model: &Model, q1: f64) -> f64 {
+    let third = &model.couplers()[model
+        .coupler_of(borelli_core::model::CoordinateId(2))
+        .unwrap()];
+    third.function.evaluate(&[q1], &mut [0.0])
+}
+
+#[test]
+fn coupled_coordinates_follow_their_couplers_in_chain_order() {
+    let model = coupled_chain();
+    // The chain is ordered: the first joint's coupler before the one that reads it.
+    assert_eq!(model.couplers()[0].name, "first_follows_second");
+    assert_eq!(model.couplers()[1].root.0, 1);
+    let q = model.default_configuration();
+    assert!((q[0] - 0.1).abs() < 1e-15);
+    assert!((q[2] - spline_of_chain(&model, 0.1)).abs() < 1e-15);
+    let mut q = vec![0.0, 0.8, 0.0];
+    model.enforce_couplers(&mut q);
+    assert!((q[0] - 0.34).abs() < 1e-15);
+    // The chain rule: d q3 / d q2 = f'(q1) · 0.3, against a central difference.
+    let mut slopes = [0.0; 2];
+    model.coupler_slopes(&q, &mut slopes);
+    let h = 1e-6;
+    let difference = (spline_of_chain(&model, 0.3 * (0.8 + h) + 0.1)
+        - spline_of_chain(&model, 0.3 * (0.8 - h) + 0.1))
+        / (2.0 * h);
+    assert!((slopes[0] - 0.3).abs() < 1e-15);
+    assert!(
+        (slopes[1] - difference).abs() < 1e-8,
+        "{} vs {difference}",
+        slopes[1]
+    );
+}
+
+#[test]
+fn numerical_ik_enforces_couplers_exactly_and_reaches_coupled_targets() {
+    let model = coupled_chain();
+    let mut truth = vec![0.0, 0.8, 0.0];
+    model.enforce_couplers(&mut truth);
+    let mut data = Data::new(&model);
+    forward_kinematics(&model, &mut data, &truth).unwrap();
+    let targets: Vec<IkTarget> = model
+        .points()
+        .iter()
+        .map(|p| {
+            IkTarget::point(
+                p.body,
+                p.location,
+                point_position(&data, p.body, &p.location),
+            )
+        })
+        .collect();
+    let mut ws = IkWorkspace::new(&model, targets.len());
+    // A start that breaks the couplers: the solve restores them before the first step.
+    let start = [1.0, -0.5, 2.0];
+    let report =
+        inverse_kinematics(&model, &mut ws, &targets, &start, &IkSettings::default()).unwrap();
+    assert_eq!(report.status, IkStatus::Reached, "{report:?}");
+    let q = report.q;
+    assert!((q[1] - 0.8).abs() < 1e-9, "{q:?}");
+    assert!((q[0] - (0.3 * q[1] + 0.1)).abs() < 1e-12);
+    assert!((q[2] - spline_of_chain(&model, q[0])).abs() < 1e-12);
+    // One free variable: the task Jacobian has one column.
+    assert_eq!(report.jacobian.unwrap().task_dimension, 1);
+}
+
+#[test]
+fn bad_couplers_are_errors_naming_the_coupler() {
+    use borelli_core::model::{CoordinateFunction, CouplerSpec, ModelError};
+    let cases = [
+        ("q1", "nope", "independent coordinate 'nope' does not exist"),
+        ("q2", "q2", "cannot follow itself"),
+        ("q3", "q2", "already the dependent of coupler"),
+        ("q1", "q3", "in a cycle"),
+    ];
+    for (dependent, independent, what) in cases {
+        let mut b = ModelBuilder::new("chain");
+        for name in ["a", "b", "c"] {
+            b.add_body(BodySpec {
+                name: name.into(),
+                mass: 1.0,
+                centre_of_mass: Vec3::zeros(),
+                inertia: Mat3::identity() * 0.01,
+            });
+        }
+        for (j, parent, child) in [("q1", "ground", "a"), ("q2", "a", "b"), ("q3", "b", "c")] {
+            b.add_joint(
+                JointSpec::new(j, JointKind::Revolute { axis: Vec3::z() }, parent, child)
+                    .with_coordinates(vec![CoordinateSpec::unbounded(j)]),
+            );
+        }
+        b.add_coupler(CouplerSpec {
+            name: "base".into(),
+            dependent: "q3".into(),
+            independent: "q1".into(),
+            function: CoordinateFunction::identity(),
+        });
+        b.add_coupler(CouplerSpec {
+            name: "tested".into(),
+            dependent: dependent.into(),
+            independent: independent.into(),
+            function: CoordinateFunction::identity(),
+        });
+        let error = b.build().unwrap_err();
+        assert!(matches!(error, ModelError::BadCoupler { .. }), "{error}");
+        let message = error.to_string();
+        assert!(message.contains(what), "{message}");
+        assert!(message.starts_with("coordinate coupler '"), "{message}");
+    }
+}

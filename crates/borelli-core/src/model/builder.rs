@@ -245,6 +245,7 @@ pub struct ModelBuilder {
     points: Vec<PointSpec>,
     muscles: Vec<MuscleSpec>,
     wrap_objects: Vec<WrapObjectSpec>,
+    couplers: Vec<super::CouplerSpec>,
 }
 
 impl ModelBuilder {
@@ -258,6 +259,7 @@ impl ModelBuilder {
             points: vec![],
             muscles: vec![],
             wrap_objects: vec![],
+            couplers: vec![],
         }
     }
     /// Sets gravity in the ground frame, m/s².
@@ -290,10 +292,17 @@ impl ModelBuilder {
         self.muscles.push(muscle);
         self
     }
+    /// Adds a coordinate coupler, `dependent = f(independent)`.
+    pub fn add_coupler(&mut self, coupler: super::CouplerSpec) -> &mut Self {
+        self.couplers.push(coupler);
+        self
+    }
 
     /// Validates and builds the model: unique names, a tree rooted at ground (no cycle, every body with
     /// exactly one parent joint), finite non-negative masses, symmetric positive-definite inertias,
-    /// ordered ranges, known points; bodies are put in depth-first order so that `parent < child`.
+    /// ordered ranges, known points, couplers between existing coordinates of one variable each (a
+    /// dependent follows one coupler; chains are ordered, cycles refused); bodies are put in
+    /// depth-first order so that `parent < child`.
     pub fn build(&self) -> Result<Model, ModelError> {
         let mut body_spec: HashMap<&str, usize> = HashMap::new();
         for (i, b) in self.bodies.iter().enumerate() {
@@ -576,6 +585,12 @@ impl ModelBuilder {
                 what: "is not finite".into(),
             });
         }
+        let (couplers, coupled) = super::coupler::resolve_couplers(
+            &self.couplers,
+            &coordinate_index,
+            &coordinates,
+            &joints,
+        )?;
         let planar = joints.iter().all(is_planar_joint);
         let spatial_inertia = bodies
             .iter()
@@ -597,6 +612,8 @@ impl ModelBuilder {
             points,
             muscles,
             wrap_objects,
+            couplers,
+            coupled,
             nq,
             nv,
             body_index,

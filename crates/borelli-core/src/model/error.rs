@@ -51,4 +51,7 @@ pub enum ModelError {
          are always active)"
     )]
     ShortPath { muscle: String, count: usize },
+    /// A coordinate coupler naming an unknown or unsuitable coordinate, or a bad function.
+    #[error("coordinate coupler '{coupler}': {what}")]
+    BadCoupler { coupler: String, what: String },
 }

@@ -2,6 +2,7 @@
 //! muscles, built by name through [`ModelBuilder`] (Pinocchio's Model/Data split: Carpentier et al. 2019).
 
 mod builder;
+mod coupler;
 mod data;
 mod error;
 mod function;
@@ -15,6 +16,7 @@ pub use builder::{
     BodySpec, CoordinateSpec, JointSpec, ModelBuilder, MuscleSpec, PathPointSpec, PathWrapSpec,
     PointSpec, WrapObjectSpec,
 };
+pub use coupler::{CoordinateCoupler, CouplerSpec};
 pub use data::Data;
 pub use error::ModelError;
 pub use function::CoordinateFunction;

@@ -254,6 +254,9 @@ pub struct Model {
     pub(crate) points: Vec<Point>,
     pub(crate) muscles: Vec<Muscle>,
     pub(crate) wrap_objects: Vec<super::WrapObject>,
+    pub(crate) couplers: Vec<super::CoordinateCoupler>,
+    /// Per coordinate, the index in `couplers` of the coupler that makes it dependent.
+    pub(crate) coupled: Vec<Option<usize>>,
     pub(crate) nq: usize,
     pub(crate) nv: usize,
     pub(crate) body_index: HashMap<String, BodyId>,
@@ -384,7 +387,8 @@ impl Model {
             }
         }
     }
-    /// The default configuration: each coordinate at its default value, quaternions at identity.
+    /// The default configuration: each coordinate at its default value, quaternions at identity,
+    /// then every coupled coordinate set from the one it follows ([`Model::enforce_couplers`]).
     pub fn default_configuration(&self) -> Vec<f64> {
         let mut q = vec![0.0; self.nq];
         for j in &self.joints {
@@ -399,6 +403,7 @@ impl Model {
                 q[i] = c.default_value;
             }
         }
+        self.enforce_couplers(&mut q);
         q
     }
 

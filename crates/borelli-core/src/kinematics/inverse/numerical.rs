@@ -21,6 +21,12 @@
 //! ground, `(ωₖ, vₖ)`, once per pose; a point p on a body below the joint then has the column
 //! `vₖ + ωₖ × p` (Featherstone 2008 §4.4; Pinocchio's `computeJointJacobians`).
 //!
+//! A coupled coordinate ([`crate::model::CoordinateCoupler`], `q_dep = f(q_ind)`) is enforced
+//! exactly by elimination: it is not a variable, its column is carried to its root coordinate's
+//! by the chain rule, `J_root += (d q_dep / d q_root) J_dep`, and every trial configuration sets
+//! it from the coordinate it follows ([`Model::enforce_couplers`]), as OpenSim's IK enforces a
+//! `CoordinateCouplerConstraint` with an infinite `constraint_weight`.
+//!
 //! Every buffer lives in an [`IkWorkspace`]: a solve allocates nothing, for marker IK over many frames.
 
 use nalgebra::{DMatrix, DVector, Rotation3, UnitQuaternion};
@@ -281,6 +287,8 @@ pub struct IkWorkspace {
     svd: DMatrix<f64>,
     singular_values: Vec<f64>,
     violations: Vec<RangeViolation>,
+    /// `d q_dep / d q_root` of each coupler at the current pose.
+    coupler_slopes: Vec<f64>,
 }
 
 impl IkWorkspace {
@@ -316,6 +324,7 @@ impl IkWorkspace {
             svd: DMatrix::zeros(m, nv),
             singular_values: vec![0.0; nv],
             violations: Vec::with_capacity(model.coordinates().len()),
+            coupler_slopes: vec![0.0; model.couplers().len()],
         }
     }
 
@@ -378,7 +387,11 @@ pub fn inverse_kinematics<'w>(
 ) -> Result<IkReport<'w>, KinematicsError> {
     let ws = workspace;
     check_input("q start", q_start, model.nq())?;
-    if ws.nq != model.nq() || ws.nv != model.nv() || ws.bodies != model.bodies().len() {
+    if ws.nq != model.nq()
+        || ws.nv != model.nv()
+        || ws.bodies != model.bodies().len()
+        || ws.coupler_slopes.len() != model.couplers().len()
+    {
         return Err(KinematicsError::WrongLength {
             what: "IK workspace degrees of freedom (made for another model)",
             expected: model.nv(),
@@ -397,12 +410,14 @@ pub fn inverse_kinematics<'w>(
     }
     let n = targets.len();
 
-    // Free coordinates move; locked ones, and all of them when there are no targets, stay.
+    // Free coordinates move; locked ones, and all of them when there are no targets, stay;
+    // coupled ones follow the coordinates they are coupled to.
     for (k, c) in model.coordinates().iter().enumerate() {
-        ws.moving[k] = !c.locked && n > 0;
+        ws.moving[k] = !c.locked && n > 0 && model.coupler_of(CoordinateId(k)).is_none();
     }
     ws.q.copy_from_slice(q_start);
     project(model, &ws.moving, &ws.bounded, &mut ws.q);
+    model.enforce_couplers(&mut ws.q);
 
     let mut cost = evaluate(
         model,
@@ -479,6 +494,7 @@ pub fn inverse_kinematics<'w>(
                 .sum::<f64>();
         model.integrate(&ws.q, &ws.step, 1.0, &mut ws.q_trial);
         project(model, &ws.moving, &ws.bounded, &mut ws.q_trial);
+        model.enforce_couplers(&mut ws.q_trial);
         let trial_cost = evaluate(
             model,
             &mut ws.data,
@@ -684,7 +700,8 @@ fn evaluate(
     Ok(0.5 * residual.norm_squared())
 }
 
-/// The weighted task Jacobian at the poses in `ws.data` (columns of held coordinates zero), the
+/// The weighted task Jacobian at the poses in `ws.data` and the configuration `ws.q` (columns of
+/// held coordinates zero; a coupled coordinate's column added, times its slope, to its root's), the
 /// lower triangle of `JᵀJ` and the gradient `Jᵀe` at the residual in `ws.residual`. A marker's rows
 /// depend only on the degrees of freedom between ground and its body, so `JᵀJ` is summed over
 /// each target's own block.
@@ -696,6 +713,7 @@ fn fill_jacobian(model: &Model, ws: &mut IkWorkspace, targets: &[IkTarget]) {
             ws.twists[k] = ws.data.body_pose[joint.child.0].act(&ws.data.motion_subspace[k]);
         }
     }
+    model.coupler_slopes(&ws.q, &mut ws.coupler_slopes);
     // As slices: a memset, where nalgebra's fill visits every entry through its iterator.
     ws.jacobian.as_mut_slice().fill(0.0);
     ws.dofs.clear();
@@ -711,9 +729,9 @@ fn fill_jacobian(model: &Model, ws: &mut IkWorkspace, targets: &[IkTarget]) {
             IkTarget::Coordinate { coordinate, .. } => {
                 // ∂q/∂v is 1 for a coordinate that is its own configuration entry.
                 let k = model.coordinate(*coordinate).v_index;
-                if ws.moving[k] {
-                    ws.jacobian[(r, k)] = sw;
-                    ws.dofs.push(k);
+                if let Some((column, slope)) = column_of(model, ws, k) {
+                    ws.jacobian[(r, column)] = sw * slope;
+                    ws.dofs.push(column);
                 }
                 ws.dof_ranges.push((first, ws.dofs.len()));
                 continue;
@@ -724,27 +742,49 @@ fn fill_jacobian(model: &Model, ws: &mut IkWorkspace, targets: &[IkTarget]) {
             _ => Vec3::zeros(),
         };
         let mut b = body;
+        let mut coupled = false;
         while let Some(joint) = model.parent_joint(b) {
-            for k in joint.v_range().filter(|&k| ws.moving[k]) {
-                ws.dofs.push(k);
+            for k in joint.v_range() {
+                let Some((column, slope)) = column_of(model, ws, k) else {
+                    continue;
+                };
+                coupled |= column != k;
+                ws.dofs.push(column);
                 let twist = &ws.twists[k];
+                let s = sw * slope;
+                // Accumulated: a coupled coordinate's column adds to its root's.
                 match t {
                     IkTarget::Point { .. } => {
                         let v = twist.linear + twist.angular.cross(&p);
                         for a in 0..3 {
-                            ws.jacobian[(r + a, k)] = sw * v[a];
+                            ws.jacobian[(r + a, column)] += s * v[a];
                         }
                     }
-                    IkTarget::PlanarAngle { .. } => ws.jacobian[(r, k)] = sw * twist.angular.z,
+                    IkTarget::PlanarAngle { .. } => {
+                        ws.jacobian[(r, column)] += s * twist.angular.z;
+                    }
                     IkTarget::Orientation { .. } => {
                         for a in 0..3 {
-                            ws.jacobian[(r + a, k)] = sw * twist.angular[a];
+                            ws.jacobian[(r + a, column)] += s * twist.angular[a];
                         }
                     }
                     IkTarget::Coordinate { .. } => {}
                 }
             }
             b = joint.parent;
+        }
+        if coupled {
+            // A root reached both directly and through the coordinates coupled to it is one
+            // column: listed once, so that `JᵀJ` counts it once.
+            ws.dofs[first..].sort_unstable();
+            let mut kept = first;
+            for i in first..ws.dofs.len() {
+                if kept == first || ws.dofs[i] != ws.dofs[kept - 1] {
+                    ws.dofs[kept] = ws.dofs[i];
+                    kept += 1;
+                }
+            }
+            ws.dofs.truncate(kept);
         }
         ws.dof_ranges.push((first, ws.dofs.len()));
     }
@@ -769,6 +809,18 @@ fn fill_jacobian(model: &Model, ws: &mut IkWorkspace, targets: &[IkTarget]) {
             }
         }
     }
+}
+
+/// The Jacobian column that degree of freedom `k` moves and the factor its column enters with:
+/// its own with 1 when it moves, its root's with `d q_k / d q_root` when it is coupled to a
+/// moving root; `None` when it is held.
+fn column_of(model: &Model, ws: &IkWorkspace, k: usize) -> Option<(usize, f64)> {
+    if ws.moving[k] {
+        return Some((k, 1.0));
+    }
+    let c = model.coupler_of(CoordinateId(k))?;
+    let root = model.couplers()[c].root.0;
+    ws.moving[root].then(|| (root, ws.coupler_slopes[c]))
 }
 
 /// `a · b` of a target's rows: 3 for points and orientations, 1 for angles and coordinates.
