@@ -7,8 +7,8 @@ use std::fmt;
 use std::path::Path;
 
 use borelli_core::model::{
-    BodySpec, CoordinateSpec, CustomJoint, JointKind, JointSpec, Model, ModelBuilder, PointKind,
-    PointSpec, TransformAxis,
+    BodySpec, CoordinateFunction, CoordinateSpec, CouplerSpec, CustomJoint, JointKind, JointSpec,
+    Model, ModelBuilder, PointKind, PointSpec, TransformAxis,
 };
 use borelli_core::spatial::{rotation_about, Mat3, Transform, Vec3};
 use roxmltree::Node;
@@ -120,13 +120,17 @@ pub fn read_osim_file(path: impl AsRef<Path>) -> Result<OsimModel, OpenSimFileEr
 ///   knee's translations follow its angle).
 /// - **Coordinates**: `<default_value>`, `<range>` (unbounded when absent), `<locked>`;
 ///   `<clamped>` and the motion type in [`OsimModel::coordinates`].
+/// - **Constraints**: a `CoordinateCouplerConstraint` of one independent coordinate becomes a
+///   coupler ([`borelli_core::model::CouplerSpec`]): its dependent coordinate follows the
+///   independent one in forward and inverse kinematics.
 /// - **Markers**: points of kind marker at `<location>` in their `socket_parent_frame`.
 /// - **Muscles**: see [`super::muscle`].
 /// - **Wrap surfaces**: see [`super::wrap`].
 ///
 /// Geometry (`attached_geometry`, `FrameGeometry`, `Appearance`) is ignored without a warning; so
 /// are `<credits>`, `<publications>`, units, and constraints whose `<isEnforced>` is false.
-/// Constraints, contact geometry, controllers, probes, components, forces other
+/// Other constraints, couplers of several coordinates, contact geometry, controllers, probes,
+/// components, forces other
 /// than muscles, `BallJoint`/`FreeJoint` rotations (OpenSim integrates them as quaternions),
 /// and prescribed coordinates are each reported in [`OsimModel::warnings`].
 pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileError> {
@@ -180,7 +184,9 @@ pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileE
         coordinates.extend(extra);
         builder.add_joint(spec);
     }
-    reader.constraints(model_node);
+    for coupler in reader.constraints(model_node)? {
+        builder.add_coupler(coupler);
+    }
     let mut point_names = HashSet::new();
     for marker in objects(model_node, "MarkerSet") {
         let point = reader.marker(marker)?;
@@ -709,29 +715,72 @@ impl<'x, 'a> Reader<'x, 'a> {
         })
     }
 
-    /// One warning per enforced constraint: the core's models are trees without constraints.
-    fn constraints(&mut self, model: Node) {
+    /// The enforced `CoordinateCouplerConstraint`s of one independent coordinate as couplers,
+    /// `q_dep = scale_factor · f(q_ind)` (OpenSim's `CoordinateCouplerConstraint`: the
+    /// `coupled_coordinates_function` of `independent_coordinate_names`, times `scale_factor`, 1
+    /// when absent, gives `dependent_coordinate_name`; SI units on both sides). One warning for
+    /// every other enforced constraint: couplers of several coordinates and other constraint
+    /// classes are not represented. Constraints whose `<isEnforced>` is false are ignored, as
+    /// OpenSim ignores them.
+    fn constraints(&mut self, model: Node) -> Result<Vec<CouplerSpec>, OpenSimFileError> {
+        let mut couplers = Vec::new();
         for constraint in objects(model, "ConstraintSet") {
-            if self.xml.flag(constraint, "isEnforced").ok().flatten() == Some(false) {
+            if self.xml.flag(constraint, "isEnforced")? == Some(false) {
                 continue;
             }
-            let message = if constraint.has_tag_name("CoordinateCouplerConstraint") {
-                let text = |tag: &str| {
-                    self.xml
-                        .text_of(constraint, tag)
-                        .map_or_else(|| "?".to_string(), |(_, t)| t)
+            if !constraint.has_tag_name("CoordinateCouplerConstraint") {
+                self.warn(
+                    constraint,
+                    "is not enforced: Borelli's models are trees without constraints other than \
+                     coordinate couplers"
+                        .to_string(),
+                );
+                continue;
+            }
+            let name = self.name(constraint)?;
+            let item = format!("CoordinateCouplerConstraint '{name}'");
+            let dependent = self
+                .xml
+                .required(constraint, "dependent_coordinate_name", &item)?;
+            let independent =
+                self.xml
+                    .required(constraint, "independent_coordinate_names", &item)?;
+            let independent: Vec<&str> = independent.split_whitespace().collect();
+            if let [_, _, ..] = independent[..] {
+                self.warn(
+                    constraint,
+                    format!(
+                        "is not enforced: dependent coordinate '{dependent}' follows {} \
+                         coordinates ({}); Borelli's couplers follow one",
+                        independent.len(),
+                        independent.join(", ")
+                    ),
+                );
+                continue;
+            }
+            let function = child(constraint, "coupled_coordinates_function")
+                .and_then(|f| f.children().find(Node::is_element))
+                .ok_or_else(|| OpenSimFileError::Missing {
+                    at: self.xml.at(constraint),
+                    what: format!("the function in <coupled_coordinates_function> of {item}"),
+                })?;
+            let mut function = read_function(self.xml, function)?;
+            let scale = self.xml.number(constraint, "scale_factor")?.unwrap_or(1.0);
+            if scale != 1.0 {
+                function = CoordinateFunction::Multiplier {
+                    scale,
+                    function: Box::new(function),
                 };
-                format!(
-                    "is not enforced: dependent coordinate '{}' moves independently of '{}' \
-                     instead of following its coupler function",
-                    text("dependent_coordinate_name"),
-                    text("independent_coordinate_names")
-                )
-            } else {
-                "is not enforced: Borelli's models are trees without constraints".to_string()
-            };
-            self.warn(constraint, message);
+            }
+            self.place(&name, constraint);
+            couplers.push(CouplerSpec {
+                name,
+                dependent,
+                independent: independent[0].to_string(),
+                function,
+            });
         }
+        Ok(couplers)
     }
 
     fn marker(&mut self, node: Node) -> Result<PointSpec, OpenSimFileError> {
