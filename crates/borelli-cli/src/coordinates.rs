@@ -107,8 +107,9 @@ pub fn q_index(model: &Model, id: CoordinateId) -> Result<usize> {
     }
 }
 
-/// Sets the named coordinates (user units) in `q`; returns a warning for every value outside its
-/// range or on a locked coordinate. Unknown names and repeated names are errors.
+/// Sets the named coordinates (user units) in `q`, then every coupled coordinate from the one it
+/// follows ([`Model::enforce_couplers`]); returns a warning for every value outside its range or
+/// on a locked coordinate. Unknown names, repeated names and coupled coordinates are errors.
 pub fn apply(model: &Model, q: &mut [f64], sets: &[(String, f64)]) -> Result<Vec<String>> {
     let mut warnings = Vec::new();
     let mut seen: Vec<&str> = Vec::new();
@@ -118,6 +119,16 @@ pub fn apply(model: &Model, q: &mut [f64], sets: &[(String, f64)]) -> Result<Vec
         }
         seen.push(name);
         let id = find(model, name)?;
+        if let Some(k) = model.coupler_of(id) {
+            let coupler = &model.couplers()[k];
+            bail!(
+                "coordinate '{name}' follows '{}' through coupler '{}' in model '{}'; set '{}' instead",
+                model.coordinate(coupler.independent).name,
+                coupler.name,
+                model.name(),
+                model.coordinate(coupler.independent).name
+            );
+        }
         let c = model.coordinate(id);
         q[q_index(model, id)?] = from_user(c, *value);
         if let Some(w) = range_warning(c, from_user(c, *value)) {
@@ -133,6 +144,7 @@ pub fn apply(model: &Model, q: &mut [f64], sets: &[(String, f64)]) -> Result<Vec
             ));
         }
     }
+    model.enforce_couplers(q);
     Ok(warnings)
 }
 
@@ -162,6 +174,15 @@ pub fn resolve_trajectory(
     for c in &spec.coordinates {
         let id = find(model, &c.name)?;
         q_index(model, id)?;
+        if let Some(k) = model.coupler_of(id) {
+            bail!(
+                "coordinate '{}' follows a coordinate coupler ('{}') in model '{}' and cannot be \
+                 driven by a trajectory",
+                c.name,
+                model.couplers()[k].name,
+                model.name()
+            );
+        }
         let coord = model.coordinate(id);
         for v in [c.start, c.end] {
             if let Some(w) = range_warning(coord, from_user(coord, v)) {

@@ -211,3 +211,60 @@ fn ik_with_markers_and_weights_solves_the_arm26_trial() {
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("r_acromion"));
 }
+
+/// arm26 with `r_shoulder_elev = 0.3 r_elbow_flex + 0.1` (a `CoordinateCouplerConstraint` put
+/// into its empty `<ConstraintSet>`): `fk --set` of the elbow moves the shoulder, and setting the
+/// shoulder itself is an error naming the coupler.
+#[test]
+fn fk_of_a_coupled_arm26_moves_the_shoulder_with_the_elbow() {
+    let Some(path) = shared::shared_file("fixtures/opensim/arm26/arm26.osim") else {
+        return;
+    };
+    let text = std::fs::read_to_string(path).unwrap();
+    let coupler = "<objects><CoordinateCouplerConstraint name=\"shoulder_follows_elbow\">\
+        <coupled_coordinates_function><LinearFunction><coefficients>0.3 0.1</coefficients>\
+        </LinearFunction></coupled_coordinates_function>\
+        <independent_coordinate_names>r_elbow_flex</independent_coordinate_names>\
+        <dependent_coordinate_name>r_shoulder_elev</dependent_coordinate_name>\
+        </CoordinateCouplerConstraint></objects>";
+    let set = text.find("<ConstraintSet").unwrap();
+    let empty = set + text[set..].find("<objects />").unwrap();
+    let coupled = format!(
+        "{}{coupler}{}",
+        &text[..empty],
+        &text[empty + "<objects />".len()..]
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let model = dir.path().join("arm26_coupled.osim");
+    std::fs::write(&model, coupled).unwrap();
+    let model = model.display().to_string();
+    let fk = |set: &str| {
+        Command::new(env!("CARGO_BIN_EXE_borelli"))
+            .args(["fk", &model, "--set", set, "--format", "json"])
+            .output()
+            .expect("the borelli binary runs")
+    };
+    let o = fk("r_elbow_flex=60");
+    let stderr = String::from_utf8(o.stderr).unwrap();
+    assert!(o.status.success(), "{stderr}");
+    assert_eq!(stderr.matches("warning").count(), 0, "{stderr}");
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let shoulder = v["coordinates"]["r_shoulder_elev"]["value_deg"]
+        .as_f64()
+        .unwrap();
+    let expected = (0.3 * 60f64.to_radians() + 0.1).to_degrees();
+    assert!(
+        (shoulder - expected).abs() < 1e-9,
+        "{shoulder} vs {expected}"
+    );
+
+    let o = fk("r_shoulder_elev=30");
+    assert!(!o.status.success());
+    let stderr = String::from_utf8(o.stderr).unwrap();
+    assert!(
+        stderr.contains(
+            "'r_shoulder_elev' follows 'r_elbow_flex' through coupler 'shoulder_follows_elbow'"
+        ),
+        "{stderr}"
+    );
+}

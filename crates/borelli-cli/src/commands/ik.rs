@@ -508,6 +508,16 @@ fn run_setup(
     let elapsed = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
     warn_model(&run.model, global);
+    if setup.constraint_weight.is_finite() && !run.model.model.couplers().is_empty() {
+        global.note(format!(
+            "{} sets constraint_weight {}, a penalty; Borelli enforces the {} coordinate \
+             coupler(s) of model '{}' exactly, as OpenSim does with an infinite weight",
+            setup_path.display(),
+            setup.constraint_weight,
+            run.model.model.couplers().len(),
+            run.model.model.name()
+        ));
+    }
     let source = setup
         .marker_file
         .as_deref()

@@ -28,7 +28,8 @@ pub struct IkSetup {
     /// `<accuracy>`, the solver's tolerance (OpenSim's default 1e-5).
     pub accuracy: f64,
     /// `<constraint_weight>`: the penalty weight of the model's constraints; infinite (OpenSim's
-    /// default) means they are enforced exactly.
+    /// default) means they are enforced exactly. Borelli's IK enforces the model's couplers
+    /// exactly whatever the weight (the `ik` command notes a finite one).
     pub constraint_weight: f64,
     /// The `IKMarkerTask`s of `<IKTaskSet>`, in file order.
     pub marker_tasks: Vec<IkMarkerTask>,
