@@ -1,7 +1,8 @@
 //! OpenSim's `CoordinateCouplerConstraint` enforced: arm26 with its shoulder elevation coupled
 //! to its elbow flexion (a `LinearFunction`, `r_shoulder_elev = 0.3 r_elbow_flex + 0.1`, and a
 //! `SimmSpline`) reads without a warning, forward kinematics of the elbow alone places the
-//! shoulder, and inverse kinematics of the elbow-flexion trial keeps the relation in every frame.
+//! shoulder, and inverse kinematics of the elbow-flexion trial keeps the relation in every frame
+//! and reproduces OpenSim 4.6's IK of the same models.
 
 use std::path::PathBuf;
 
@@ -134,10 +135,35 @@ fn ik_of_the_elbow_flexion_trial_keeps_the_coupler_in_every_frame() {
         solve_ik_trial(model, &markers, &tasks, &IkSettings::default(), |_, _| {}).unwrap()
     };
     let unconstrained = solve(&free);
-    for function in [LINEAR, SPLINE] {
+    // OpenSim 4.6's InverseKinematicsTool on the same coupled models (the three markers, weight 1,
+    // accuracy 1e-5): frame, r_shoulder_elev and r_elbow_flex in degrees.
+    let opensim: [[(usize, f64, f64); 4]; 2] = [
+        [
+            (30, 5.54792849, -0.60549819),
+            (60, 11.13076835, 18.00396799),
+            (90, 17.01256629, 37.60996113),
+            (120, 19.60883481, 46.26418954),
+        ],
+        [
+            (30, 5.28759751, 2.74275573),
+            (60, 8.90859375, 23.03864814),
+            (90, 15.91302953, 37.0341429),
+            (120, 19.00288356, 42.62778061),
+        ],
+    ];
+    for (function, reference) in [LINEAR, SPLINE].into_iter().zip(opensim) {
         let model = coupled(&text, function);
         let trial = solve(&model);
         assert_eq!(trial.frames.len(), markers.frame_count());
+        for (k, shoulder, elbow) in reference {
+            let q = trial.coordinates(k);
+            let (ds, de) = (q[0].to_degrees() - shoulder, q[1].to_degrees() - elbow);
+            eprintln!("frame {k}: Borelli − OpenSim: shoulder {ds:.5}°, elbow {de:.5}°");
+            assert!(
+                ds.abs() < 0.005 && de.abs() < 0.005,
+                "frame {k}: {ds}°, {de}°"
+            );
+        }
         for (k, frame) in trial.frames.iter().enumerate() {
             let q = trial.coordinates(k);
             let (shoulder, elbow) = (q[0], q[1]);
