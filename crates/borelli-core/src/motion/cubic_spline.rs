@@ -6,7 +6,7 @@
 //! `h_{i−1} m_{i−1} + 2 (h_{i−1} + h_i) m_i + h_i m_{i+1} = 6 (δ_i − δ_{i−1})`, `δ_i = (y_{i+1} − y_i) / h_i`,
 //! `m_0 = m_{n−1} = 0`, solved by the Thomas algorithm (the matrix is diagonally dominant).
 
-use super::error::{finite, MotionError};
+use super::error::{finite, spline_knots, MotionError};
 
 /// A natural cubic spline through knots `(x_i, y_i)`.
 ///
@@ -45,23 +45,8 @@ pub struct CubicKnots {
 impl CubicKnots {
     /// The system for knots `x`: finite, strictly increasing, at least 2.
     pub fn new(x: &[f64]) -> Result<CubicKnots, MotionError> {
+        spline_knots("a cubic spline", x, 2)?;
         let n = x.len();
-        if n < 2 {
-            return Err(MotionError::NotEnoughSamples {
-                what: "a cubic spline",
-                needed: 2,
-                found: n,
-            });
-        }
-        for (i, &xi) in x.iter().enumerate() {
-            finite("spline abscissa", xi)?;
-            if i > 0 && xi <= x[i - 1] {
-                return Err(MotionError::NotIncreasing {
-                    index: i,
-                    value: xi,
-                });
-            }
-        }
         // Interior unknowns m_1 … m_{n−2}.
         let m = n.saturating_sub(2);
         let h = |i: usize| x[i + 1] - x[i];

@@ -61,6 +61,31 @@ pub(crate) fn finite(what: &'static str, value: f64) -> Result<f64, MotionError>
     }
 }
 
+/// Checks spline knots: at least `needed` of them, finite and strictly increasing.
+pub(crate) fn spline_knots(
+    what: &'static str,
+    x: &[f64],
+    needed: usize,
+) -> Result<(), MotionError> {
+    if x.len() < needed {
+        return Err(MotionError::NotEnoughSamples {
+            what,
+            needed,
+            found: x.len(),
+        });
+    }
+    for (i, &xi) in x.iter().enumerate() {
+        finite("spline abscissa", xi)?;
+        if i > 0 && xi <= x[i - 1] {
+            return Err(MotionError::NotIncreasing {
+                index: i,
+                value: xi,
+            });
+        }
+    }
+    Ok(())
+}
+
 /// Checks that `value` is finite and strictly positive.
 pub(crate) fn positive(what: &'static str, value: f64) -> Result<f64, MotionError> {
     finite(what, value)?;

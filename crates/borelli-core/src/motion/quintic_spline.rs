@@ -9,7 +9,7 @@
 //! spline is C⁴ and reproduces polynomials of degree ≤ 2 exactly; outside the knots it continues
 //! as the quadratic its end conditions make it.
 
-use super::error::{finite, MotionError};
+use super::error::{finite, spline_knots, MotionError};
 
 /// A natural quintic spline through knots `(x_i, y_i)`, with value, first and second derivative
 /// in closed form.
@@ -70,23 +70,8 @@ pub struct QuinticKnots {
 impl QuinticKnots {
     /// The equations for knots `x` (strictly increasing, finite, at least 3).
     pub fn new(x: &[f64]) -> Result<QuinticKnots, MotionError> {
+        spline_knots("a quintic spline", x, 3)?;
         let n = x.len();
-        if n < 3 {
-            return Err(MotionError::NotEnoughSamples {
-                what: "a quintic spline",
-                needed: 3,
-                found: n,
-            });
-        }
-        for (i, &xi) in x.iter().enumerate() {
-            finite("spline abscissa", xi)?;
-            if i > 0 && xi <= x[i - 1] {
-                return Err(MotionError::NotIncreasing {
-                    index: i,
-                    value: xi,
-                });
-            }
-        }
         // Unknowns (d_i, c_i) at index 2i, 2i + 1. Row pair 2i, 2i + 1 states the third and
         // fourth derivative conditions at knot i, scaled by h³ and h⁴ of a neighbouring interval
         // so that every row is of the order of the data.

@@ -379,40 +379,41 @@ fn run_setup(path: &Path, args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()>
     warn_model(osim, global);
     let model = &osim.model;
     let analysis = &setup.muscle_analysis;
-    let muscles = if analysis.muscles.is_empty() {
-        (0..model.muscles().len()).map(MuscleId).collect()
-    } else {
-        analysis
-            .muscles
-            .iter()
+    // An empty list means every item, as in OpenSim's `all`.
+    let listed = |list: &[String], tag: &str, find: &dyn Fn(&str) -> Option<usize>, all: usize| {
+        if list.is_empty() {
+            return Ok((0..all).collect::<Vec<_>>());
+        }
+        list.iter()
             .map(|name| {
-                model.muscle_id(name).with_context(|| {
+                find(name).with_context(|| {
                     format!(
-                        "{}: <muscle_list> names '{name}', which model '{}' does not have",
+                        "{}: <{tag}> names '{name}', which model '{}' does not have",
                         path.display(),
                         model.name()
                     )
                 })
             })
-            .collect::<Result<Vec<_>>>()?
+            .collect::<Result<Vec<_>>>()
     };
-    let coordinates = if analysis.moment_arm_coordinates.is_empty() {
-        (0..model.coordinates().len()).map(CoordinateId).collect()
-    } else {
-        analysis
-            .moment_arm_coordinates
-            .iter()
-            .map(|name| {
-                model.coordinate_id(name).with_context(|| {
-                    format!(
-                        "{}: <moment_arm_coordinate_list> names '{name}', which model '{}' does not have",
-                        path.display(),
-                        model.name()
-                    )
-                })
-            })
-            .collect::<Result<Vec<_>>>()?
-    };
+    let muscles: Vec<MuscleId> = listed(
+        &analysis.muscles,
+        "muscle_list",
+        &|n| model.muscle_id(n).map(|m| m.0),
+        model.muscles().len(),
+    )?
+    .into_iter()
+    .map(MuscleId)
+    .collect();
+    let coordinates: Vec<CoordinateId> = listed(
+        &analysis.moment_arm_coordinates,
+        "moment_arm_coordinate_list",
+        &|n| model.coordinate_id(n).map(|c| c.0),
+        model.coordinates().len(),
+    )?
+    .into_iter()
+    .map(CoordinateId)
+    .collect();
     let tables = OpenSimTables {
         prefix: format!("{}_{}", setup.name, analysis.name),
         coordinates,
