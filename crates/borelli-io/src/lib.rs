@@ -5,3 +5,4 @@ pub mod c3d;
 pub mod model_file;
 pub mod opensim;
 pub mod urdf;
+mod xml_tree;

@@ -483,6 +483,8 @@ proptest! {
                 Just("\t"), Just("\n"), Just(" "), Just("="), Just("-"), Just("e9"), Just("NaN"),
                 Just("nRows=99999999999999999999"), Just("endheader\n"), Just("<"), Just("/>"),
                 Just("</objects>"), Just("0.5"), Just("é"), Just("\r\n"), Just("inDegrees=no\n"),
+                Just("<!--"), Just("-->"), Just("&amp;"), Just("&#x"), Just(";"), Just("<![CDATA["),
+                Just("]]>"), Just("\u{feff}"), Just("name=\"a\""), Just("'"),
             ],
             0..4,
         ),

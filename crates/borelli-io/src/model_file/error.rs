@@ -39,27 +39,6 @@ impl Location {
             line_column: Some((line, column)),
         }
     }
-
-    /// Where an XML parse error of `text` lies, and roxmltree's message without the position it
-    /// carries. A file that ends too early is placed at its end (roxmltree reports 1:1 there).
-    pub(crate) fn of_xml_error(
-        file: &str,
-        text: &str,
-        error: &roxmltree::Error,
-    ) -> (Location, String) {
-        let pos = error.pos();
-        let message = error.to_string().replace(&format!(" at {pos}"), "");
-        let at = match error {
-            roxmltree::Error::UnexpectedEndOfStream | roxmltree::Error::UnclosedRootNode => {
-                Location::at_offset(file, text, text.len())
-            }
-            _ => Location {
-                file: file.to_string(),
-                line_column: Some((pos.row as usize, pos.col as usize)),
-            },
-        };
-        (at, message)
-    }
 }
 
 impl fmt::Display for Location {

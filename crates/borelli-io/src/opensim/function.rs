@@ -1,8 +1,8 @@
 //! OpenSim's `Function` elements (the functions of a `TransformAxis` or of a `MovingPathPoint`
 //! coordinate) read as the core's [`CoordinateFunction`]s, each exactly.
 
+use crate::xml_tree::Node;
 use borelli_core::model::CoordinateFunction;
-use roxmltree::Node;
 
 use super::error::OpenSimFileError;
 use super::text::found;
@@ -22,7 +22,7 @@ use super::xml::{child, Xml};
 /// Other functions (`PiecewiseLinearFunction`, `GCVSpline`, ...) are an
 /// [`OpenSimFileError::Unsupported`] error: the core has no exact equivalent.
 pub(super) fn read_function(xml: &Xml, node: Node) -> Result<CoordinateFunction, OpenSimFileError> {
-    let tag = node.tag_name().name();
+    let tag = node.tag_name();
     let function = match tag {
         "Constant" => CoordinateFunction::Constant {
             value: xml.number(node, "value")?.unwrap_or(0.0),

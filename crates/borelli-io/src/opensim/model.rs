@@ -6,12 +6,12 @@ use std::collections::{HashMap, HashSet};
 use std::fmt;
 use std::path::Path;
 
+use crate::xml_tree::Node;
 use borelli_core::model::{
     BodySpec, CoordinateFunction, CoordinateSpec, CouplerSpec, CustomJoint, JointKind, JointSpec,
     Model, ModelBuilder, PointKind, PointSpec, TransformAxis,
 };
 use borelli_core::spatial::{rotation_about, Mat3, Transform, Vec3};
-use roxmltree::Node;
 
 use super::error::OpenSimFileError;
 use super::function::{list, read_function};
@@ -308,9 +308,7 @@ impl<'x, 'a> Reader<'x, 'a> {
 
     /// Remembers where `name` is declared, for placing the model builder's errors.
     pub fn place(&mut self, name: &str, node: Node) {
-        self.places
-            .entry(name.to_string())
-            .or_insert(node.range().start);
+        self.places.entry(name.to_string()).or_insert(node.offset());
     }
 
     /// Child `<tag>` of `node` as three finite numbers.
@@ -346,7 +344,7 @@ impl<'x, 'a> Reader<'x, 'a> {
             .map(str::to_string)
             .ok_or_else(|| OpenSimFileError::Missing {
                 at: self.xml.at(node),
-                what: format!("the name of <{}>", node.tag_name().name()),
+                what: format!("the name of <{}>", node.tag_name()),
             })
     }
 
@@ -384,7 +382,7 @@ impl<'x, 'a> Reader<'x, 'a> {
                         rotation: body_fixed_xyz(&orientation),
                         translation,
                     },
-                    offset: frame.range().start,
+                    offset: frame.offset(),
                 },
             );
         }
@@ -456,7 +454,7 @@ impl<'x, 'a> Reader<'x, 'a> {
             .iter()
             .map(|(s, _): &(CoordinateSpec, bool)| s.name.clone())
             .collect();
-        let tag = node.tag_name().name();
+        let tag = node.tag_name();
         let (kind, motion) = match tag {
             "WeldJoint" => (JointKind::Weld, vec![]),
             "PinJoint" => (
@@ -848,7 +846,7 @@ fn quaternion_warning() -> String {
 /// `Tag 'name'` of an element, for warnings.
 fn describe(node: Node) -> String {
     match node.attribute("name") {
-        Some(name) => format!("{} '{name}'", node.tag_name().name()),
-        None => node.tag_name().name().to_string(),
+        Some(name) => format!("{} '{name}'", node.tag_name()),
+        None => node.tag_name().to_string(),
     }
 }

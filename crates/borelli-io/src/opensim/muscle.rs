@@ -3,6 +3,7 @@
 
 use std::collections::HashSet;
 
+use crate::xml_tree::Node;
 use borelli_core::model::CoordinateFunction;
 use borelli_core::model::{
     LocationFunction, ModelBuilder, MovingLocation, MuscleCapacity, MuscleSpec, PathPointKind,
@@ -13,7 +14,6 @@ use borelli_core::muscle::{
     Thelen2003Curves, DE_GROOTE_2016_TANH_STEEPNESS,
 };
 use borelli_core::spatial::Vec3;
-use roxmltree::Node;
 
 use super::error::OpenSimFileError;
 use super::function::read_function;
@@ -82,7 +82,7 @@ pub(super) fn read_force_set(
 ) -> Result<Vec<OsimMuscle>, OpenSimFileError> {
     let mut muscles = Vec::new();
     for force in objects(model, "ForceSet") {
-        let tag = force.tag_name().name();
+        let tag = force.tag_name();
         if !tag.ends_with("Muscle") {
             reader.warn(
                 force,
@@ -133,7 +133,7 @@ pub(super) fn read_force_set(
 
 fn muscle(reader: &mut Reader, node: Node, name: String) -> Result<OsimMuscle, OpenSimFileError> {
     let xml = reader.xml;
-    let tag = node.tag_name().name();
+    let tag = node.tag_name();
     let kind = match tag {
         "Thelen2003Muscle" => OsimMuscleKind::Thelen2003,
         "Millard2012EquilibriumMuscle" => OsimMuscleKind::Millard2012Equilibrium,
@@ -256,7 +256,7 @@ fn path_points(
     let owner = format!("/forceset/{muscle}/{path_name}");
     let mut points = Vec::new();
     for point in objects(path, "PathPointSet") {
-        let tag = point.tag_name().name();
+        let tag = point.tag_name();
         let name = reader.name(point)?;
         let socket = xml.required(point, "socket_parent_frame", "a path point")?;
         let point_owner = format!("{owner}/{name}");

@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use roxmltree::Node;
+use crate::xml_tree::Node;
 
 use super::error::OpenSimFileError;
 use super::text::{found, read_text};
@@ -137,7 +137,7 @@ pub fn read_ik_setup_str(
             let name = task.attribute("name").unwrap_or_default().to_string();
             let apply = xml.flag(task, "apply")?.unwrap_or(true);
             let weight = xml.number(task, "weight")?.unwrap_or(1.0);
-            match task.tag_name().name() {
+            match task.tag_name() {
                 "IKMarkerTask" => marker_tasks.push(IkMarkerTask {
                     name,
                     apply,

@@ -1,9 +1,9 @@
 //! The wrap surfaces of an `.osim` model: each body's (and ground's) `WrapObjectSet`, as
 //! surfaces fixed on bodies of the model.
 
+use crate::xml_tree::Node;
 use borelli_core::model::{Quadrant, WrapObjectSpec, WrapShape};
 use borelli_core::spatial::{Transform, Vec3};
-use roxmltree::Node;
 
 use super::error::OpenSimFileError;
 use super::model::{body_fixed_xyz, objects, Reader};
@@ -31,7 +31,7 @@ pub(super) fn read_wrap_objects(
                     what: format!("<{tag}> of wrap surface '{name}'"),
                 })
         };
-        let shape = match wrap.tag_name().name() {
+        let shape = match wrap.tag_name() {
             "WrapSphere" => WrapShape::Sphere {
                 radius: required("radius")?,
             },

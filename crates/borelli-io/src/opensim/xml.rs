@@ -6,7 +6,7 @@ use std::borrow::Cow;
 use std::cell::OnceCell;
 use std::path::{Path, PathBuf};
 
-use roxmltree::{Document, Node};
+use crate::xml_tree::{Document, Node};
 
 use super::error::OpenSimFileError;
 use super::text::found;
@@ -25,9 +25,9 @@ pub(super) struct Xml<'a> {
 impl<'a> Xml<'a> {
     /// Parses `text`; `origin` names it in errors.
     pub fn parse(text: &'a str, origin: &'a str) -> Result<Xml<'a>, OpenSimFileError> {
-        let document = Document::parse(text).map_err(|e| {
-            let (at, message) = Location::of_xml_error(origin, text, &e);
-            OpenSimFileError::Xml { at, message }
+        let document = Document::parse(text).map_err(|e| OpenSimFileError::Xml {
+            at: Location::at_offset(origin, text, e.offset),
+            message: e.message,
         })?;
         Ok(Xml {
             text,
@@ -45,7 +45,7 @@ impl<'a> Xml<'a> {
                 .chain(newlines.map(|(i, _)| i + 1))
                 .collect()
         });
-        let offset = node.range().start;
+        let offset = node.offset();
         let line = starts.partition_point(|&start| start <= offset);
         let column = self.text[starts[line - 1]..offset].chars().count() + 1;
         Location {
@@ -65,7 +65,7 @@ impl<'a> Xml<'a> {
         element.ok_or_else(|| OpenSimFileError::WrongDocument {
             at: self.at(root),
             expected: format!("<{tag}> (alone or inside <OpenSimDocument>)"),
-            found: root.tag_name().name().to_string(),
+            found: root.tag_name().to_string(),
         })
     }
 
@@ -213,7 +213,7 @@ mod tests {
         assert_eq!(place("c"), (2, 11));
         assert_eq!(place("d"), (4, 2));
         for node in xml.document.descendants() {
-            let counted = Location::at_offset("t.xml", text, node.range().start);
+            let counted = Location::at_offset("t.xml", text, node.offset());
             assert_eq!(xml.at(node), counted);
         }
     }

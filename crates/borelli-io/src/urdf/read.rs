@@ -4,11 +4,11 @@
 use std::collections::HashSet;
 use std::path::Path;
 
+use crate::xml_tree::{Document, Node};
 use borelli_core::model::{
     BodySpec, CoordinateSpec, JointKind, JointSpec, Model, ModelBuilder, ModelError,
 };
 use borelli_core::spatial::{rotation_about, Mat3, Transform, Vec3};
-use roxmltree::Node;
 
 use super::error::{UrdfError, UrdfWarning};
 use crate::model_file::Location;
@@ -111,9 +111,9 @@ pub fn read_urdf_str(
     origin: &str,
     options: &UrdfOptions,
 ) -> Result<UrdfModel, UrdfError> {
-    let document = roxmltree::Document::parse(text).map_err(|e| {
-        let (at, message) = Location::of_xml_error(origin, text, &e);
-        UrdfError::Xml { at, message }
+    let document = Document::parse(text).map_err(|e| UrdfError::Xml {
+        at: Location::at_offset(origin, text, e.offset),
+        message: e.message,
     })?;
     let mut reader = Reader {
         text,
@@ -157,7 +157,7 @@ struct Item {
 }
 
 fn is(node: &Node, tag: &str) -> bool {
-    node.is_element() && node.tag_name().name() == tag
+    node.is_element() && node.tag_name() == tag
 }
 
 fn first_child<'a, 'input>(node: Node<'a, 'input>, tag: &str) -> Option<Node<'a, 'input>> {
@@ -180,19 +180,19 @@ impl<'a> Reader<'a> {
     }
 
     fn at(&self, node: Node) -> Location {
-        self.at_offset(node.range().start)
+        self.at_offset(node.offset())
     }
 
     /// The 1-based line on which `node` begins.
     fn line(&self, node: Node) -> usize {
         self.line_starts
-            .partition_point(|&start| start <= node.range().start)
+            .partition_point(|&start| start <= node.offset())
     }
 
     /// The place of attribute `name` of `node` (its value), or of the element if absent.
     fn at_attribute(&self, node: Node, name: &str) -> Location {
-        node.attribute_node(name)
-            .map_or_else(|| self.at(node), |a| self.at_offset(a.range_value().start))
+        node.attribute_offset(name)
+            .map_or_else(|| self.at(node), |offset| self.at_offset(offset))
     }
 
     fn item(&self, kind: &str, name: &str, node: Node) -> Item {
@@ -238,7 +238,7 @@ impl<'a> Reader<'a> {
         let Some(value) = node.attribute(attr) else {
             return Ok(None);
         };
-        let tag = node.tag_name().name();
+        let tag = node.tag_name();
         let written = || format!("<{tag} {attr}=\"{}\">", quoted(value));
         let at = || self.at_attribute(node, attr);
         let words: Vec<&str> = value.split_whitespace().collect();
@@ -277,7 +277,7 @@ impl<'a> Reader<'a> {
 
     /// A number that must be there: `<tag attr="…">` is missing otherwise.
     fn required_number(&self, item: &Item, node: Node, attr: &str) -> Result<f64, UrdfError> {
-        let tag = node.tag_name().name();
+        let tag = node.tag_name();
         self.number(item, node, attr)?
             .ok_or_else(|| self.missing(item, node, format!("<{tag} {attr}=\"…\">")))
     }
@@ -299,7 +299,7 @@ impl<'a> Reader<'a> {
         if !is(&robot, "robot") {
             return Err(UrdfError::NotUrdf {
                 at: self.at(robot),
-                found: robot.tag_name().name().to_string(),
+                found: robot.tag_name().to_string(),
             });
         }
         let name = robot.attribute("name").map_or_else(
@@ -316,8 +316,7 @@ impl<'a> Reader<'a> {
         let mut links: Vec<(String, Node)> = Vec::new();
         for node in robot.children().filter(|c| is(c, "link")) {
             let body = self.link(node)?;
-            self.places
-                .push(("body", body.name.clone(), node.range().start));
+            self.places.push(("body", body.name.clone(), node.offset()));
             links.push((body.name.clone(), node));
             builder.add_body(body);
         }
@@ -357,7 +356,7 @@ impl<'a> Reader<'a> {
             };
             // First, so that a file joint of the same name is the one reported as defined twice.
             self.places
-                .insert(0, ("joint", ROOT_JOINT.to_string(), node.range().start));
+                .insert(0, ("joint", ROOT_JOINT.to_string(), node.offset()));
             builder.add_joint(JointSpec::new(ROOT_JOINT, kind, GROUND, root.clone()));
         }
         for joint in joints {
@@ -506,11 +505,10 @@ impl<'a> Reader<'a> {
                 ),
             });
         }
-        self.places
-            .push(("joint", name.clone(), node.range().start));
+        self.places.push(("joint", name.clone(), node.offset()));
         for c in &coordinates {
             self.places
-                .push(("coordinate", c.name.clone(), node.range().start));
+                .push(("coordinate", c.name.clone(), node.offset()));
         }
         Ok(JointSpec {
             name,

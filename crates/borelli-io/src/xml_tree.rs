@@ -1,0 +1,462 @@
+//! A read-only tree of an XML document's elements and their text, built from `quick-xml`'s
+//! events, for the `.osim`, setup, external-loads and URDF readers.
+//!
+//! The readers walk elements by name and read their text and attributes; they never need
+//! comments, processing instructions or the whitespace between elements, so the tree keeps none
+//! of them. An OpenSim model is half comments (the gait2354 model: 224 kB of its 423 kB), which a
+//! full document tree would check character by character; here they are skipped by a search for
+//! `-->`. Every node keeps the byte offset it begins at, so that errors can name line and column.
+//!
+//! The document must be well formed (XML 1.0 §2.1): one root element, every start tag closed by
+//! its own end tag, attributes unique and quoted, only the five predefined entities and character
+//! references; a document that is not gets an [`XmlError`] at the place it goes wrong.
+
+use std::borrow::Cow;
+use std::ops::Range;
+
+use quick_xml::escape::resolve_predefined_entity;
+use quick_xml::events::attributes::{AttrError, Attributes};
+use quick_xml::events::{BytesRef, Event};
+use quick_xml::Reader;
+
+/// Why a text is not a well-formed XML document, and the byte offset where it goes wrong.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct XmlError {
+    /// Byte offset into the text.
+    pub offset: usize,
+    /// What is wrong, without the position.
+    pub message: String,
+}
+
+/// An XML document's elements and text, in document order.
+pub(crate) struct Document<'a> {
+    nodes: Vec<NodeData<'a>>,
+    attributes: Vec<AttributeData<'a>>,
+}
+
+struct NodeData<'a> {
+    /// Byte offset of the node's first character (the `<` of an element).
+    offset: usize,
+    parent: Option<u32>,
+    /// One past the last descendant: nodes are stored in document order.
+    end: u32,
+    kind: Kind<'a>,
+}
+
+enum Kind<'a> {
+    Element {
+        name: &'a str,
+        attributes: Range<u32>,
+    },
+    Text(Cow<'a, str>),
+}
+
+struct AttributeData<'a> {
+    name: &'a str,
+    value: Cow<'a, str>,
+    /// Byte offset of the value's first character (after the quote).
+    value_offset: usize,
+}
+
+/// An element or text node of a [`Document`].
+#[derive(Clone, Copy)]
+pub(crate) struct Node<'d, 'a> {
+    document: &'d Document<'a>,
+    index: u32,
+}
+
+impl<'a> Document<'a> {
+    /// Parses `text` into its tree of elements and text.
+    pub fn parse(text: &'a str) -> Result<Document<'a>, XmlError> {
+        // A byte-order mark is not part of the document.
+        let start = if text.starts_with('\u{feff}') { 3 } else { 0 };
+        Builder::new(text, start).run()
+    }
+
+    /// The document's one root element.
+    pub fn root_element(&self) -> Node<'_, 'a> {
+        Node {
+            document: self,
+            index: 0,
+        }
+    }
+
+    /// Every node of the document in document order, the root element first.
+    #[cfg(test)]
+    pub fn descendants(&self) -> impl Iterator<Item = Node<'_, 'a>> {
+        (0..self.nodes.len() as u32).map(move |index| Node {
+            document: self,
+            index,
+        })
+    }
+}
+
+impl<'d, 'a> Node<'d, 'a> {
+    fn data(&self) -> &'d NodeData<'a> {
+        &self.document.nodes[self.index as usize]
+    }
+
+    /// Byte offset at which the node begins.
+    pub fn offset(&self) -> usize {
+        self.data().offset
+    }
+
+    /// Whether the node is an element (not text).
+    pub fn is_element(&self) -> bool {
+        matches!(self.data().kind, Kind::Element { .. })
+    }
+
+    /// Whether the node is text.
+    pub fn is_text(&self) -> bool {
+        matches!(self.data().kind, Kind::Text(_))
+    }
+
+    /// The element's tag name (empty for text).
+    pub fn tag_name(&self) -> &'a str {
+        match self.data().kind {
+            Kind::Element { name, .. } => name,
+            Kind::Text(_) => "",
+        }
+    }
+
+    /// Whether the node is an element `<tag>`.
+    pub fn has_tag_name(&self, tag: &str) -> bool {
+        matches!(self.data().kind, Kind::Element { name, .. } if name == tag)
+    }
+
+    /// A text node's text, entities resolved; `None` for an element.
+    pub fn text(&self) -> Option<&'d str> {
+        match &self.data().kind {
+            Kind::Text(text) => Some(text),
+            Kind::Element { .. } => None,
+        }
+    }
+
+    fn attribute_data(&self, name: &str) -> Option<&'d AttributeData<'a>> {
+        match &self.data().kind {
+            Kind::Element { attributes, .. } => self.document.attributes
+                [attributes.start as usize..attributes.end as usize]
+                .iter()
+                .find(|a| a.name == name),
+            Kind::Text(_) => None,
+        }
+    }
+
+    /// The value of attribute `name`, entities resolved.
+    pub fn attribute(&self, name: &str) -> Option<&'d str> {
+        self.attribute_data(name).map(|a| &*a.value)
+    }
+
+    /// Byte offset of the value of attribute `name`.
+    pub fn attribute_offset(&self, name: &str) -> Option<usize> {
+        self.attribute_data(name).map(|a| a.value_offset)
+    }
+
+    /// The node's children (elements and text) in order.
+    pub fn children(&self) -> impl Iterator<Item = Node<'d, 'a>> + 'd {
+        let document = self.document;
+        let end = self.data().end;
+        let mut next = self.index + 1;
+        std::iter::from_fn(move || {
+            (next < end).then(|| {
+                let child = Node {
+                    document,
+                    index: next,
+                };
+                next = child.data().end;
+                child
+            })
+        })
+    }
+}
+
+/// Turns the reader's events into nodes.
+struct Builder<'a> {
+    text: &'a str,
+    /// Byte offset at which the reader started (after a byte-order mark).
+    start: usize,
+    reader: Reader<&'a [u8]>,
+    document: Document<'a>,
+    /// The open elements, innermost last.
+    open: Vec<u32>,
+    root_closed: bool,
+}
+
+impl<'a> Builder<'a> {
+    fn new(text: &'a str, start: usize) -> Self {
+        Builder {
+            text,
+            start,
+            reader: Reader::from_str(&text[start..]),
+            // About one node in 64 bytes of a model file and an attribute in 256: reserved so
+            // that the arrays are not copied as they grow.
+            document: Document {
+                nodes: Vec::with_capacity(text.len() / 64),
+                attributes: Vec::with_capacity(text.len() / 256),
+            },
+            open: Vec::new(),
+            root_closed: false,
+        }
+    }
+
+    fn position(&self) -> usize {
+        self.start + self.reader.buffer_position() as usize
+    }
+
+    fn error(offset: usize, message: impl Into<String>) -> XmlError {
+        XmlError {
+            offset,
+            message: message.into(),
+        }
+    }
+
+    fn run(mut self) -> Result<Document<'a>, XmlError> {
+        loop {
+            let before = self.position();
+            let event = match self.reader.read_event() {
+                Ok(event) => event,
+                Err(error) => {
+                    let offset = self.start + self.reader.error_position() as usize;
+                    return Err(Self::error(offset, error.to_string()));
+                }
+            };
+            match event {
+                Event::Start(tag) => self.element(before, tag.name().as_ref().len(), false)?,
+                Event::Empty(tag) => self.element(before, tag.name().as_ref().len(), true)?,
+                Event::End(_) => self.close(),
+                // The text is borrowed from the document, which is UTF-8 already.
+                Event::Text(_) => {
+                    let text = &self.text[before..self.position()];
+                    self.text_node(before, Cow::Borrowed(text))?;
+                }
+                Event::CData(_) => {
+                    let markup = &self.text[before..self.position()];
+                    let text = &markup["<![CDATA[".len()..markup.len() - "]]>".len()];
+                    self.text_node(before, Cow::Borrowed(text))?;
+                }
+                Event::GeneralRef(reference) => {
+                    let text = self.reference(before, &reference)?;
+                    self.text_node(before, text)?;
+                }
+                Event::Comment(_) | Event::Decl(_) | Event::PI(_) | Event::DocType(_) => {}
+                Event::Eof => break,
+            }
+        }
+        if let Some(&innermost) = self.open.last() {
+            let name = match self.document.nodes[innermost as usize].kind {
+                Kind::Element { name, .. } => name,
+                Kind::Text(_) => "",
+            };
+            return Err(Self::error(
+                self.text.len(),
+                format!("the document ends before <{name}> is closed"),
+            ));
+        }
+        if self.document.nodes.is_empty() {
+            return Err(Self::error(
+                self.text.len(),
+                "the document has no root element",
+            ));
+        }
+        Ok(self.document)
+    }
+
+    /// A start tag (or empty-element tag) that began at byte `offset`, its name `name_len` bytes.
+    fn element(&mut self, offset: usize, name_len: usize, empty: bool) -> Result<(), XmlError> {
+        if self.root_closed {
+            return Err(Self::error(
+                offset,
+                "a second root element: a document has one",
+            ));
+        }
+        // The tag's text between `<` and `>` (or `/>`), borrowed from the document.
+        let end = self.position() - if empty { 2 } else { 1 };
+        let tag = &self.text[offset + 1..end];
+        let name = &tag[..name_len];
+        let first_attribute = self.document.attributes.len() as u32;
+        for attribute in Attributes::new(tag, name_len) {
+            let attribute = attribute.map_err(|e| attribute_error(offset + 1, &e))?;
+            let key = attribute.key.into_inner();
+            let name_at = key.as_ptr() as usize - tag.as_ptr() as usize;
+            let name = &tag[name_at..name_at + key.len()];
+            let value_offset = match &attribute.value {
+                Cow::Borrowed(raw) => offset + 1 + (raw.as_ptr() as usize - tag.as_ptr() as usize),
+                Cow::Owned(_) => offset + 1 + name_at,
+            };
+            let value = attribute
+                .unescape_value()
+                .map_err(|e| Self::error(value_offset, e.to_string()))?;
+            self.document.attributes.push(AttributeData {
+                name,
+                value,
+                value_offset,
+            });
+        }
+        let attributes = first_attribute..self.document.attributes.len() as u32;
+        let index = self.push(offset, Kind::Element { name, attributes });
+        if empty {
+            self.document.nodes[index as usize].end = index + 1;
+            self.root_closed |= self.open.is_empty();
+        } else {
+            self.open.push(index);
+        }
+        Ok(())
+    }
+
+    /// An end tag: quick-xml has checked that it matches the innermost open element.
+    fn close(&mut self) {
+        if let Some(index) = self.open.pop() {
+            self.document.nodes[index as usize].end = self.document.nodes.len() as u32;
+            self.root_closed |= self.open.is_empty();
+        }
+    }
+
+    /// Text at byte `offset`: appended to the text just before it in the same element (text
+    /// broken by an entity or a comment is one text), dropped when it is whitespace between
+    /// elements, an error outside the root element.
+    fn text_node(&mut self, offset: usize, text: Cow<'a, str>) -> Result<(), XmlError> {
+        let blank = text
+            .bytes()
+            .all(|b| matches!(b, b' ' | b'\t' | b'\n' | b'\r'));
+        let Some(&parent) = self.open.last() else {
+            return if blank {
+                Ok(())
+            } else {
+                Err(Self::error(offset, "text outside the root element"))
+            };
+        };
+        let last = self.document.nodes.len() - 1;
+        let follows_text = self.document.nodes[last].parent == Some(parent);
+        match &mut self.document.nodes[last].kind {
+            Kind::Text(previous) if follows_text => previous.to_mut().push_str(&text),
+            _ if blank => {}
+            _ => {
+                let index = self.push(offset, Kind::Text(text));
+                self.document.nodes[index as usize].end = index + 1;
+            }
+        }
+        Ok(())
+    }
+
+    /// The text an entity or character reference stands for.
+    fn reference(&self, offset: usize, reference: &BytesRef) -> Result<Cow<'a, str>, XmlError> {
+        let unknown = || {
+            Self::error(offset, "an unknown entity: only &lt; &gt; &amp; &apos; &quot; and character references are known")
+        };
+        if reference.is_char_ref() {
+            let c = reference
+                .resolve_char_ref()
+                .map_err(|e| Self::error(offset, e.to_string()))?
+                .ok_or_else(unknown)?;
+            return Ok(Cow::Owned(c.to_string()));
+        }
+        let name = reference
+            .decode()
+            .map_err(|e| Self::error(offset, e.to_string()))?;
+        resolve_predefined_entity(&name)
+            .map(Cow::Borrowed)
+            .ok_or_else(unknown)
+    }
+
+    fn push(&mut self, offset: usize, kind: Kind<'a>) -> u32 {
+        let index = self.document.nodes.len() as u32;
+        self.document.nodes.push(NodeData {
+            offset,
+            parent: self.open.last().copied(),
+            end: index,
+            kind,
+        });
+        index
+    }
+}
+
+/// An attribute's error, placed at byte `tag_offset` (the tag's first byte after `<`) plus the
+/// position the error gives within the tag.
+fn attribute_error(tag_offset: usize, error: &AttrError) -> XmlError {
+    let (at, message) = match *error {
+        AttrError::ExpectedEq(at) => (at, "an attribute without `=` after its name".to_string()),
+        AttrError::ExpectedValue(at) => (at, "an attribute without a value".to_string()),
+        AttrError::UnquotedValue(at) => (at, "an attribute value not in quotes".to_string()),
+        AttrError::ExpectedQuote(at, quote) => (
+            at,
+            format!("an attribute value without its closing {}", quote as char),
+        ),
+        AttrError::Duplicated(at, _) => (
+            at,
+            "an attribute already defined on this element".to_string(),
+        ),
+    };
+    XmlError {
+        offset: tag_offset + at,
+        message,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn error_of(text: &str) -> XmlError {
+        Document::parse(text).err().expect("an error")
+    }
+
+    #[test]
+    fn elements_text_and_attributes_are_read_in_order() {
+        let text = "<?xml version=\"1.0\"?>\n<!-- a comment -->\n<a x=\"1 &amp; 2\">\n  <b>  4 &lt; 5 </b>\n  <!-- c --><c y='z'/>\n  <d>1 <!-- inside --> 2&#x41;</d>\n</a>\n";
+        let document = Document::parse(text).unwrap();
+        let root = document.root_element();
+        assert_eq!(root.tag_name(), "a");
+        assert_eq!(root.attribute("x"), Some("1 & 2"));
+        assert_eq!(root.attribute("y"), None);
+        let children: Vec<_> = root.children().map(|c| c.tag_name()).collect();
+        assert_eq!(children, ["b", "c", "d"]);
+        let b = root.children().next().unwrap();
+        assert_eq!(b.children().next().unwrap().text(), Some("  4 < 5 "));
+        let d = root.children().last().unwrap();
+        let texts: Vec<_> = d.children().filter_map(|c| c.text()).collect();
+        assert_eq!(texts, ["1  2A"]);
+        let c = root.children().nth(1).unwrap();
+        assert_eq!(c.attribute("y"), Some("z"));
+        assert_eq!(&text[c.offset()..c.offset() + 2], "<c");
+        assert_eq!(&text[c.attribute_offset("y").unwrap()..][..1], "z");
+        let all: Vec<_> = document
+            .descendants()
+            .filter(|n| n.is_element())
+            .map(|n| n.tag_name())
+            .collect();
+        assert_eq!(all, ["a", "b", "c", "d"]);
+        assert_eq!(document.descendants().filter(|n| n.is_text()).count(), 2);
+    }
+
+    #[test]
+    fn a_document_that_is_not_well_formed_is_placed_where_it_goes_wrong() {
+        let e = error_of("<a>\n  <b></c>\n</a>");
+        assert_eq!(e.offset, 9, "{e:?}");
+        let e = error_of("<a><b>");
+        assert_eq!(e.offset, 6);
+        assert!(e.message.contains("<b>"), "{e:?}");
+        let e = error_of("<a x=\"1\" x=\"2\"/>");
+        assert_eq!(e.offset, 9, "{e:?}");
+        assert!(e.message.contains("already defined"), "{e:?}");
+        let e = error_of("<a/><b/>");
+        assert_eq!(e.offset, 4);
+        let e = error_of("<a/> text");
+        assert_eq!(e.offset, 4);
+        let e = error_of("<a>&nbsp;</a>");
+        assert_eq!(e.offset, 3);
+        assert!(e.message.contains("unknown entity"), "{e:?}");
+        let e = error_of("<!-- only a comment -->");
+        assert!(e.message.contains("no root"), "{e:?}");
+        error_of("<a x=1/>");
+        error_of("<a><!-- open comment </a>");
+        error_of("</a>");
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_skipped_and_offsets_stay_in_the_text() {
+        let text = "\u{feff}<a><b/></a>";
+        let document = Document::parse(text).unwrap();
+        let b = document.root_element().children().next().unwrap();
+        assert_eq!(&text[b.offset()..b.offset() + 2], "<b");
+    }
+}
