@@ -43,6 +43,70 @@ fn aba_undoes_rnea() {
     }
 }
 
+/// A load at a point given in ground is the same load at that point of the body.
+#[test]
+fn a_load_at_a_ground_point_is_the_load_at_that_point_of_the_body() {
+    for seed in 0..SEEDS {
+        let model = common::random_model(seed + 2300, 2 + (seed as usize % 7), seed % 2 == 0);
+        let mut data = Data::new(&model);
+        let (q, v, a) = common::random_state(&model, seed);
+        let last = model.points().last().unwrap();
+        forward_kinematics(&model, &mut data, &q).unwrap();
+        let at_ground = data.body_pose(last.body).transform_point(&last.location);
+        let load = |point, frame| {
+            [ExternalLoad {
+                label: "plate".into(),
+                body: last.body,
+                point,
+                force: Vec3::new(20.0, 700.0, -15.0),
+                torque: Vec3::new(0.0, 1.5, 0.0),
+                frame,
+            }]
+        };
+        let on_body = rnea(
+            &model,
+            &mut data,
+            &q,
+            &v,
+            &a,
+            &load(last.location, LoadFrame::World),
+        )
+        .unwrap()
+        .to_vec();
+        let in_ground = rnea(
+            &model,
+            &mut data,
+            &q,
+            &v,
+            &a,
+            &load(at_ground, LoadFrame::GroundPoint),
+        )
+        .unwrap()
+        .to_vec();
+        for (x, y) in in_ground.iter().zip(&on_body) {
+            assert!(
+                (x - y).abs() < 1e-9 * (1.0 + y.abs()),
+                "seed {seed}: {x} vs {y}"
+            );
+        }
+        let qdd = aba(
+            &model,
+            &mut data,
+            &q,
+            &v,
+            &in_ground,
+            &load(at_ground, LoadFrame::GroundPoint),
+        )
+        .unwrap();
+        for (x, y) in qdd.iter().zip(&a) {
+            assert!(
+                (x - y).abs() < 1e-8 * (1.0 + y.abs()),
+                "seed {seed}: {x} vs {y}"
+            );
+        }
+    }
+}
+
 #[test]
 fn rnea_differences_are_the_mass_matrix_times_acceleration() {
     for seed in 0..SEEDS {
@@ -142,10 +206,10 @@ fn rnea_joint_wrenches_in_motion_are_the_statics_wrenches_with_inertial_loads() 
                 point: Vec3::new(0.1 * b as f64, -0.05, 0.02),
                 force: Vec3::new(1.0, -2.0 + b as f64, 0.5),
                 torque: Vec3::new(0.0, 0.3, -0.1 * b as f64),
-                frame: if b % 2 == 0 {
-                    LoadFrame::World
-                } else {
-                    LoadFrame::Body
+                frame: match b % 3 {
+                    0 => LoadFrame::World,
+                    1 => LoadFrame::Body,
+                    _ => LoadFrame::GroundPoint,
                 },
             })
             .collect();

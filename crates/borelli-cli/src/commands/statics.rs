@@ -337,7 +337,7 @@ impl Problem {
                         "label": l.label,
                         "force_n": [json_num(l.force.x), json_num(l.force.y), json_num(l.force.z)],
                         "couple_nm": [json_num(l.torque.x), json_num(l.torque.y), json_num(l.torque.z)],
-                        "axes": match l.frame { LoadFrame::World => "ground", LoadFrame::Body => "segment" },
+                        "axes": match l.frame { LoadFrame::World | LoadFrame::GroundPoint => "ground", LoadFrame::Body => "segment" },
                     })
                 })
                 .collect(),
@@ -637,6 +637,7 @@ fn header_table(problem: &Problem, q: &[f64]) -> Table {
             let axes = match l.frame {
                 LoadFrame::World => "",
                 LoadFrame::Body => " (segment axes)",
+                LoadFrame::GroundPoint => " (at a point fixed in ground)",
             };
             if l.torque == Vec3::zeros() {
                 format!("{}: ({}) N{axes}", l.label, f.join(", "))

@@ -9,7 +9,7 @@ use crate::statics::{ExternalLoad, LoadFrame};
 
 /// Whether any load is given in ground axes, so that the carriers' poses in ground are needed.
 pub(crate) fn any_in_ground(loads: &[ExternalLoad]) -> bool {
-    loads.iter().any(|l| l.frame == LoadFrame::World)
+    loads.iter().any(|l| l.frame != LoadFrame::Body)
 }
 
 /// Converts loads (forces at body points, ground or body axes) into spatial forces in body frames
@@ -45,15 +45,24 @@ pub(crate) fn apply_external_loads(
                 l.label
             )));
         }
-        let (force, torque) = match l.frame {
-            LoadFrame::Body => (l.force, l.torque),
+        let (point, force, torque) = match l.frame {
+            LoadFrame::Body => (l.point, l.force, l.torque),
             LoadFrame::World => {
                 let r = data.body_pose[tree.carrier[b]].rotation * tree.pose_in_carrier[b].rotation;
-                (r.transpose() * l.force, r.transpose() * l.torque)
+                (l.point, r.transpose() * l.force, r.transpose() * l.torque)
+            }
+            LoadFrame::GroundPoint => {
+                // The body's pose in ground, its carrier's composed with its place on it:
+                // p_body = Rᵀ (p − o).
+                let (carrier, local) = (&data.body_pose[tree.carrier[b]], &tree.pose_in_carrier[b]);
+                let r = carrier.rotation * local.rotation;
+                let origin = carrier.transform_point(&local.translation);
+                let rt = r.transpose();
+                (rt * (l.point - origin), rt * l.force, rt * l.torque)
             }
         };
         data.external_force[b] += Force {
-            angular: l.point.cross(&force) + torque,
+            angular: point.cross(&force) + torque,
             linear: force,
         };
     }

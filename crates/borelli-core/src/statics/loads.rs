@@ -2,14 +2,19 @@ use super::StaticsError;
 use crate::model::{BodyId, Data, Model};
 use crate::spatial::Vec3;
 
-/// The axes a load's force and torque are given in.
+/// The axes a load's force and torque are given in, and the frame of its point.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum LoadFrame {
-    /// Ground axes (a weight, a push in a fixed direction).
+    /// Ground axes (a weight, a push in a fixed direction); the point in the body frame.
     #[default]
     World,
-    /// The axes of the body the load acts on (a force that turns with the segment).
+    /// The axes of the body the load acts on (a force that turns with the segment); the point in
+    /// the body frame.
     Body,
+    /// Ground axes, and the point given in ground too: a force plate's reaction at its centre of
+    /// pressure, which does not move with the body it acts on (OpenSim's `ExternalForce` with
+    /// `point_expressed_in_body` and `force_expressed_in_body` both ground).
+    GroundPoint,
 }
 
 /// An external force (and couple) acting at a point of a body: a load in the hand, a box, a push.
@@ -19,7 +24,7 @@ pub struct ExternalLoad {
     pub label: String,
     /// The body it acts on.
     pub body: BodyId,
-    /// Where it acts, body frame, m.
+    /// Where it acts, m: in the body frame, or in ground for [`LoadFrame::GroundPoint`].
     pub point: Vec3,
     /// Force, N, in `frame` axes.
     pub force: Vec3,
@@ -79,6 +84,7 @@ impl ExternalLoad {
         let point = pose.transform_point(&self.point);
         match self.frame {
             LoadFrame::World => (point, self.force, self.torque),
+            LoadFrame::GroundPoint => (self.point, self.force, self.torque),
             LoadFrame::Body => (
                 point,
                 pose.rotation * self.force,

@@ -372,7 +372,15 @@ impl IdTrial {
         self.state_into(time, &mut ws.q, &mut ws.v, &mut ws.a);
         let model = &self.osim.model;
         if let Some(data_loads) = &self.loads {
-            forward_kinematics(model, &mut ws.data, &ws.q).map_err(dynamics)?;
+            // A load whose point or axes belong to a third body needs the poses before the
+            // dynamics; the rest the dynamics places itself.
+            if self
+                .load_bodies
+                .iter()
+                .any(|&bodies| placement(bodies, true).is_none())
+            {
+                forward_kinematics(model, &mut ws.data, &ws.q).map_err(dynamics)?;
+            }
             let (data, loads) = (&ws.data, &mut ws.loads);
             data_loads.visit_forces_at(time, |index, force| {
                 let load = self.external_load(&force, self.load_bodies[index], data);
@@ -423,9 +431,9 @@ impl IdTrial {
     }
 
     /// A measured force as a load on its body (`bodies`: the body, the force's frame and the
-    /// point's frame), without a label: the point taken into the body's frame through the
-    /// current pose in `data` (forward kinematics done), the force and torque in ground axes or
-    /// the body's.
+    /// point's frame), without a label: as given when [`placement`] says the dynamics can place
+    /// it; otherwise the point taken into the body's frame through the current pose in `data`
+    /// (forward kinematics done), the force and torque in ground axes or the body's.
     fn external_load(
         &self,
         force: &AppliedForce,
@@ -433,6 +441,17 @@ impl IdTrial {
         data: &Data,
     ) -> ExternalLoad {
         let [body, frame, point_frame] = bodies;
+        let on_body = |frame| ExternalLoad {
+            label: String::new(),
+            body,
+            point: force.point.unwrap_or_else(Vec3::zeros),
+            force: force.force,
+            torque: force.torque,
+            frame,
+        };
+        if let Some(load_frame) = placement(bodies, force.point.is_some()) {
+            return on_body(load_frame);
+        }
         let pose = data.body_pose(body);
         let point = force.point.map_or_else(Vec3::zeros, |p| {
             if point_frame == body {
@@ -468,6 +487,19 @@ pub struct IdWorkspace {
     v: Vec<f64>,
     a: Vec<f64>,
     loads: Vec<ExternalLoad>,
+}
+
+/// How the dynamics can take a load on `[body, axes, point]` as it is given, without the
+/// bodies' poses: axes of the body or of ground with the point on the body (or no point), or
+/// axes and point both in ground. `None`: the load must be placed through the poses first.
+fn placement([body, frame, point_frame]: [BodyId; 3], has_point: bool) -> Option<LoadFrame> {
+    let ground = BodyId(0);
+    match (frame, point_frame == body || !has_point) {
+        (f, true) if f == body => Some(LoadFrame::Body),
+        (f, true) if f == ground => Some(LoadFrame::World),
+        (f, false) if f == ground && point_frame == ground => Some(LoadFrame::GroundPoint),
+        _ => None,
+    }
 }
 
 fn body_id(osim: &OsimModel, force: &AppliedForce, name: &str) -> Result<BodyId, IdTrialError> {
