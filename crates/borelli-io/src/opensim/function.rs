@@ -5,7 +5,7 @@ use crate::xml_tree::Node;
 use borelli_core::model::CoordinateFunction;
 
 use super::error::OpenSimFileError;
-use super::text::found;
+use super::text::{found, Numbers};
 use super::xml::{child, Xml};
 
 /// The function element `node` (`<LinearFunction>`, `<SimmSpline>`, ...):
@@ -97,19 +97,20 @@ pub(super) fn list(xml: &Xml, node: Node, tag: &str) -> Result<Vec<f64>, OpenSim
     let Some((element, text)) = xml.text_of(node, tag) else {
         return Ok(Vec::new());
     };
-    text.split_whitespace()
-        .map(|field| {
-            field
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| OpenSimFileError::Invalid {
-                    at: xml.at(element),
-                    expected: format!("finite numbers in <{tag}>"),
-                    found: found(field),
-                })
-        })
-        .collect()
+    let numbers: Option<Vec<f64>> = Numbers::new(&text)
+        .map(|number| number.ok().filter(|v| v.is_finite()))
+        .collect();
+    numbers.ok_or_else(|| {
+        let bad = text
+            .split_whitespace()
+            .find(|field| !field.parse::<f64>().is_ok_and(f64::is_finite))
+            .unwrap_or_default();
+        OpenSimFileError::Invalid {
+            at: xml.at(element),
+            expected: format!("finite numbers in <{tag}>"),
+            found: found(bad),
+        }
+    })
 }
 
 fn count_error(xml: &Xml, node: Node, tag: &str, expected: &str, n: usize) -> OpenSimFileError {

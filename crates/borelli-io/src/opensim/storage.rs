@@ -5,7 +5,7 @@ use std::fmt::Write;
 use std::path::Path;
 
 use super::error::{OpenSimFileError, TableError};
-use super::text::{end_of, found, lines, read_text, Line};
+use super::text::{end_of, found, lines, read_text, Line, Numbers};
 use super::trc::is_c3d;
 use crate::c3d::{read_c3d_file, C3dSettings};
 
@@ -398,7 +398,7 @@ pub fn read_storage_str(text: &str, origin: &str) -> Result<Table, OpenSimFileEr
         .map(|_| Vec::with_capacity(capacity))
         .collect();
     for line in lines.filter(|l| !l.text.trim().is_empty()) {
-        let mut fields = RowNumbers::new(line.text);
+        let mut fields = Numbers::new(line.text);
         let time = match fields.next() {
             Some(Ok(time))
                 if time.is_finite() && !times.last().is_some_and(|&last| time < last) =>
@@ -470,47 +470,6 @@ pub fn read_storage_str(text: &str, origin: &str) -> Result<Table, OpenSimFileEr
         columns,
         in_degrees,
     })
-}
-
-/// The whitespace-separated numbers of a data row, each parsed where it lies by `fast-float2`
-/// (Lemire's algorithm, correctly rounded as `str::parse`), so that a row's bytes are walked once,
-/// not first split and then parsed. A field that is not wholly a number is yielded as `Err(field)`.
-struct RowNumbers<'a> {
-    text: &'a str,
-    pos: usize,
-}
-
-impl<'a> RowNumbers<'a> {
-    fn new(text: &'a str) -> RowNumbers<'a> {
-        RowNumbers { text, pos: 0 }
-    }
-}
-
-impl<'a> Iterator for RowNumbers<'a> {
-    type Item = Result<f64, &'a str>;
-
-    fn next(&mut self) -> Option<Self::Item> {
-        let bytes = self.text.as_bytes();
-        while self.pos < bytes.len() && bytes[self.pos].is_ascii_whitespace() {
-            self.pos += 1;
-        }
-        if self.pos == bytes.len() {
-            return None;
-        }
-        let start = self.pos;
-        if let Ok((value, used)) = fast_float2::parse_partial::<f64, _>(&bytes[start..]) {
-            let end = start + used;
-            if end == bytes.len() || bytes[end].is_ascii_whitespace() {
-                self.pos = end;
-                return Some(Ok(value));
-            }
-        }
-        while self.pos < bytes.len() && !bytes[self.pos].is_ascii_whitespace() {
-            self.pos += 1;
-        }
-        // Both ends are at ASCII bytes (whitespace) or the row's ends: char boundaries.
-        Some(Err(&self.text[start..self.pos]))
-    }
 }
 
 /// The labels of the label row: split on tabs (trimmed, trailing empty fields dropped), or on

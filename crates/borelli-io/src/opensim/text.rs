@@ -105,9 +105,144 @@ pub(super) fn number(
     })
 }
 
+/// Whitespace-separated numbers (a data row, an XML list), each parsed where it lies by `fast-float2`
+/// (Lemire's algorithm, correctly rounded as `str::parse`), so that the text's bytes are walked once,
+/// not first split and then parsed. A field that is not wholly a number is yielded as `Err(field)`.
+pub(super) struct Numbers<'a> {
+    text: &'a str,
+    pos: usize,
+}
+
+impl<'a> Numbers<'a> {
+    pub fn new(text: &'a str) -> Numbers<'a> {
+        Numbers { text, pos: 0 }
+    }
+}
+
+/// Powers of ten exactly representable as `f64` (10²² is the last).
+const EXACT_POWERS_OF_TEN: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+/// A number written `[-]digits[.digits]` (what tables of measurements hold) starting at byte
+/// `start` and followed by whitespace or the end, with at most 15 digits and so an integer
+/// mantissa `m` below 2⁵³: `m / 10^k` is then the correctly rounded value, as `str::parse` gives
+/// it, for both operands are exact and IEEE division rounds correctly (Clinger 1990, "How to read
+/// floating point numbers accurately", the fast path). Anything else (an exponent, more digits,
+/// `nan`): `None`, for the full parser. Returns the value and the byte after it.
+fn plain_decimal(bytes: &[u8], start: usize) -> Option<(f64, usize)> {
+    let negative = bytes.get(start) == Some(&b'-');
+    let rest = &bytes[start + usize::from(negative)..];
+    let mut mantissa = 0u64;
+    let mut digits = |from: usize| {
+        let mut end = from;
+        while let Some(digit) = rest
+            .get(end)
+            .map(|b| b.wrapping_sub(b'0'))
+            .filter(|&d| d < 10)
+        {
+            mantissa = mantissa.wrapping_mul(10).wrapping_add(u64::from(digit));
+            end += 1;
+        }
+        end
+    };
+    let whole = digits(0);
+    let (end, decimals) = if rest.get(whole) == Some(&b'.') {
+        let end = digits(whole + 1);
+        (end, end - whole - 1)
+    } else {
+        (whole, 0)
+    };
+    let count = whole + decimals;
+    let ends_field = rest.get(end).is_none_or(u8::is_ascii_whitespace);
+    // A digit before or after the point, no more than 15 in all.
+    if !ends_field || count == 0 || count > 15 {
+        return None;
+    }
+    let value = mantissa as f64 / EXACT_POWERS_OF_TEN[decimals];
+    let end = start + usize::from(negative) + end;
+    Some((if negative { -value } else { value }, end))
+}
+
+impl<'a> Iterator for Numbers<'a> {
+    type Item = Result<f64, &'a str>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        let bytes = self.text.as_bytes();
+        while self.pos < bytes.len() && bytes[self.pos].is_ascii_whitespace() {
+            self.pos += 1;
+        }
+        if self.pos == bytes.len() {
+            return None;
+        }
+        let start = self.pos;
+        if let Some((value, end)) = plain_decimal(bytes, start) {
+            self.pos = end;
+            return Some(Ok(value));
+        }
+        if let Ok((value, used)) = fast_float2::parse_partial::<f64, _>(&bytes[start..]) {
+            let end = start + used;
+            if end == bytes.len() || bytes[end].is_ascii_whitespace() {
+                self.pos = end;
+                return Some(Ok(value));
+            }
+        }
+        while self.pos < bytes.len() && !bytes[self.pos].is_ascii_whitespace() {
+            self.pos += 1;
+        }
+        // Both ends are at ASCII bytes (whitespace) or the row's ends: char boundaries.
+        Some(Err(&self.text[start..self.pos]))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Each field of a row as `str::parse` reads it, the plain decimals by the fast path and
+    /// the rest by the full parser; a field that is not a number is given back as it is.
+    #[test]
+    fn the_numbers_of_a_row_are_read_as_the_standard_parser_reads_them() {
+        let row = "0\t-0 101.5119767\t 0.37898285 -7.46931508 1e-5 +.5 5. .25 -.5 \
+                   123456789012345 1234567890123456 0.000000000000001 9007199254740993 \
+                   0.1000000000000000055511151231257827 -0.0075\tinf NaN 1.2.3 -- - . 7";
+        let ours: Vec<_> = Numbers::new(row).collect();
+        let fields: Vec<_> = row.split_whitespace().collect();
+        assert_eq!(ours.len(), fields.len());
+        for (number, field) in ours.iter().zip(&fields) {
+            match (number, field.parse::<f64>()) {
+                (Ok(ours), Ok(std)) => assert!(
+                    ours.to_bits() == std.to_bits() || (ours.is_nan() && std.is_nan()),
+                    "{field}: {ours} vs {std}"
+                ),
+                (Err(text), Err(_)) => assert_eq!(text, field),
+                (ours, std) => panic!("{field}: {ours:?} vs {std:?}"),
+            }
+        }
+    }
+
+    proptest::proptest! {
+        /// Decimals of up to 18 digits with the point anywhere: the fast path's quotient is the
+        /// correctly rounded value (and beyond 15 digits the full parser's).
+        #[test]
+        fn plain_decimals_are_correctly_rounded(
+            digits in "[0-9]{1,18}",
+            point in 0usize..19,
+            negative in proptest::bool::ANY,
+        ) {
+            let point = point.min(digits.len());
+            let text = format!(
+                "{}{}.{}",
+                if negative { "-" } else { "" },
+                &digits[..point],
+                &digits[point..]
+            );
+            let ours = Numbers::new(&text).next().unwrap().unwrap();
+            let std: f64 = text.parse().unwrap();
+            proptest::prop_assert_eq!(ours.to_bits(), std.to_bits(), "{}", text);
+        }
+    }
 
     #[test]
     fn numbers_read_as_the_standard_parser_reads_them() {
