@@ -11,7 +11,7 @@
 use std::collections::HashMap;
 
 use super::error::ModelError;
-use super::function::CoordinateFunction;
+use super::function::{CoordinateFunction, PreparedFunction};
 use super::joint::JointKind;
 use super::model::{Coordinate, CoordinateId, Joint, Model};
 
@@ -46,6 +46,8 @@ pub struct CoordinateCoupler {
     pub(crate) q_indices: (usize, usize),
     /// Index in [`Model::couplers`] of the coupler whose dependent is `independent`.
     pub(crate) through: Option<usize>,
+    /// `function`, its splines solved once.
+    pub(crate) prepared: PreparedFunction,
 }
 
 impl Model {
@@ -66,7 +68,7 @@ impl Model {
         let mut gradient = [0.0];
         for c in &self.couplers {
             let (dep, ind) = c.q_indices;
-            q[dep] = c.function.evaluate(&[q[ind]], &mut gradient);
+            q[dep] = c.prepared.evaluate(&[q[ind]], &mut gradient);
         }
     }
 
@@ -78,7 +80,7 @@ impl Model {
         for (i, c) in self.couplers.iter().enumerate() {
             let (_, ind) = c.q_indices;
             gradient[0] = 0.0;
-            c.function.evaluate(&[q[ind]], &mut gradient);
+            c.prepared.evaluate(&[q[ind]], &mut gradient);
             slopes[i] = gradient[0] * c.through.map_or(1.0, |p| slopes[p]);
         }
     }
@@ -189,6 +191,7 @@ pub(crate) fn resolve_couplers(
             root,
             q_indices: (dep_q, ind_q),
             through,
+            prepared: PreparedFunction::new(&specs[i].function),
         });
     }
     Ok((couplers, coupled))

@@ -2,7 +2,7 @@
 //! velocity-product term `c_J = Ṡ q̇`, all expressed in the joint's child frame
 //! (Featherstone 2008 §4.1–4.4; Seth et al. 2011 for the custom joint).
 
-use super::function::CoordinateFunction;
+use super::function::{CoordinateFunction, PreparedFunction};
 use crate::spatial::{rotation_about, Mat3, Motion, Transform, Vec3};
 
 /// What moves at a joint: the engineering joint, with the anatomical joints it stands for.
@@ -98,7 +98,8 @@ pub(crate) enum ElementKind {
 pub(crate) struct Element {
     pub kind: ElementKind,
     pub axis: Vec3,
-    pub function: CoordinateFunction,
+    /// `f`, its splines solved when the model is built.
+    pub function: PreparedFunction,
     pub coordinates: Vec<usize>,
 }
 
@@ -150,18 +151,19 @@ impl JointKind {
         }
     }
 
-    /// The joint as a sequence of elementary motions, for the kinds evaluated that way.
+    /// The joint as a sequence of elementary motions, for the kinds evaluated that way; its
+    /// functions, which the builder has validated, prepared (splines solved once).
     pub(crate) fn elements(&self) -> Vec<Element> {
         let rot = |axis: Vec3, i: usize| Element {
             kind: ElementKind::Rotation,
             axis,
-            function: CoordinateFunction::identity(),
+            function: PreparedFunction::Direct(CoordinateFunction::identity()),
             coordinates: vec![i],
         };
         let trans = |axis: Vec3, i: usize| Element {
             kind: ElementKind::Translation,
             axis,
-            function: CoordinateFunction::identity(),
+            function: PreparedFunction::Direct(CoordinateFunction::identity()),
             coordinates: vec![i],
         };
         match self {
@@ -175,7 +177,7 @@ impl JointKind {
                         out.push(Element {
                             kind: ElementKind::Translation,
                             axis: t.axis,
-                            function: t.function.clone(),
+                            function: PreparedFunction::new(&t.function),
                             coordinates: t.coordinates.clone(),
                         });
                     }
@@ -185,7 +187,7 @@ impl JointKind {
                         out.push(Element {
                             kind: ElementKind::Rotation,
                             axis: r.axis,
-                            function: r.function.clone(),
+                            function: PreparedFunction::new(&r.function),
                             coordinates: r.coordinates.clone(),
                         });
                     }
@@ -344,9 +346,11 @@ fn evaluate_sequence(
 /// `q̇ᵀ (∂²f/∂q²) q̇` for one element: zero for linear functions, else a central difference of the gradient.
 fn second_directional_derivative(e: &Element, q: &[f64], v: &[f64]) -> f64 {
     match e.function {
-        CoordinateFunction::Constant { .. }
-        | CoordinateFunction::Linear { .. }
-        | CoordinateFunction::LinearCombination { .. } => 0.0,
+        PreparedFunction::Direct(
+            CoordinateFunction::Constant { .. }
+            | CoordinateFunction::Linear { .. }
+            | CoordinateFunction::LinearCombination { .. },
+        ) => 0.0,
         _ => {
             let m = e.coordinates.len();
             let h = 1e-5;
