@@ -1,5 +1,6 @@
 //! Forward kinematics, Jacobians, moment arms (conditional, moving and wrapped paths too), RNEA,
-//! CRBA and ABA allocate nothing per call once `Data` exists.
+//! CRBA and ABA allocate nothing per call once `Data` exists; a quintic spline fitted to shared
+//! knots allocates only itself.
 
 mod common;
 mod counting_allocator;
@@ -11,10 +12,12 @@ use borelli_core::kinematics::{
     muscle_line_of_action, muscle_path, point_jacobian_full,
 };
 use borelli_core::model::{
-    BodySpec, CoordinateFunction, CoordinateSpec, Data, JointKind, JointSpec, LocationFunction,
-    ModelBuilder, MovingLocation, MuscleId, MuscleSpec, PathPointKind, PathPointSpec, PathWrapSpec,
-    PointKind, PointSpec, Quadrant, WrapMethod, WrapObjectSpec, WrapShape,
+    BodySpec, CoordinateFunction, CoordinateSpec, CustomJoint, Data, JointKind, JointSpec,
+    LocationFunction, ModelBuilder, MovingLocation, MuscleId, MuscleSpec, PathPointKind,
+    PathPointSpec, PathWrapSpec, PointKind, PointSpec, Quadrant, TransformAxis, WrapMethod,
+    WrapObjectSpec, WrapShape,
 };
+use borelli_core::motion::QuinticKnots;
 use borelli_core::spatial::{Mat3, Transform, Vec3};
 use nalgebra::DMatrix;
 
@@ -145,4 +148,78 @@ fn conditional_moving_and_wrapped_paths_allocate_nothing_per_call() {
     }
     assert_eq!(allocations() - before, 0);
     assert!(total.is_finite() && wrapped > 0);
+}
+
+/// A custom joint driven by a `SimmSpline` of 100 knots (more than a per-call solve keeps on the
+/// stack) and a scaled one: kinematics and RNEA allocate nothing, the splines being solved when
+/// the model is built.
+#[test]
+fn a_custom_joint_of_long_splines_allocates_nothing_per_call() {
+    let x: Vec<f64> = (0..100).map(|i| -2.0 + 0.04 * f64::from(i)).collect();
+    let y: Vec<f64> = x.iter().map(|t| 0.3 * t.sin()).collect();
+    let spline = CoordinateFunction::SimmSpline { x, y };
+    let mut b = ModelBuilder::new("knee");
+    b.add_body(BodySpec {
+        name: "shank".into(),
+        mass: 1.0,
+        centre_of_mass: Vec3::new(0.0, -0.2, 0.0),
+        inertia: Mat3::identity() * 0.01,
+    });
+    b.add_joint(
+        JointSpec::new(
+            "knee",
+            JointKind::Custom(Box::new(CustomJoint {
+                coordinate_count: 1,
+                rotations: [
+                    TransformAxis::coordinate(Vec3::z(), 0),
+                    TransformAxis::fixed(Vec3::x()),
+                    TransformAxis::fixed(Vec3::y()),
+                ],
+                translations: [
+                    TransformAxis {
+                        axis: Vec3::x(),
+                        function: spline.clone(),
+                        coordinates: vec![0],
+                    },
+                    TransformAxis {
+                        axis: Vec3::y(),
+                        function: CoordinateFunction::Multiplier {
+                            scale: 0.5,
+                            function: Box::new(spline),
+                        },
+                        coordinates: vec![0],
+                    },
+                    TransformAxis::fixed(Vec3::z()),
+                ],
+            })),
+            "ground",
+            "shank",
+        )
+        .with_coordinates(vec![CoordinateSpec::new("knee", [-2.0, 2.0])]),
+    );
+    let model = b.build().unwrap();
+    let mut data = Data::new(&model);
+    rnea(&model, &mut data, &[0.1], &[0.5], &[0.2], &[]).unwrap();
+    let before = allocations();
+    let mut total = 0.0;
+    for k in 0..40 {
+        let theta = -1.9 + 0.1 * f64::from(k);
+        forward_kinematics_acceleration(&model, &mut data, &[theta], &[0.5], &[0.2]).unwrap();
+        total += rnea(&model, &mut data, &[theta], &[0.5], &[0.2], &[]).unwrap()[0];
+    }
+    assert_eq!(allocations() - before, 0);
+    assert!(total.is_finite() && total != 0.0);
+}
+
+/// Fitting a column to knots factored once allocates the spline's ordinates and derivatives and
+/// nothing else.
+#[test]
+fn a_quintic_fit_to_shared_knots_allocates_only_the_spline() {
+    let x: Vec<f64> = (0..145).map(|i| 0.01 * f64::from(i)).collect();
+    let knots = QuinticKnots::new(&x).unwrap();
+    let y: Vec<f64> = x.iter().map(|t| (4.0 * t).cos()).collect();
+    let before = allocations();
+    let spline = knots.interpolate(&y).unwrap();
+    assert_eq!(allocations() - before, 2);
+    assert!((spline.evaluate(0.505).0 - (4.0 * 0.505f64).cos()).abs() < 1e-8);
 }

@@ -9,6 +9,8 @@
 //! spline is C⁴ and reproduces polynomials of degree ≤ 2 exactly; outside the knots it continues
 //! as the quadratic its end conditions make it.
 
+use std::sync::Arc;
+
 use super::error::{finite, spline_knots, MotionError};
 
 /// A natural quintic spline through knots `(x_i, y_i)`, with value, first and second derivative
@@ -22,10 +24,11 @@ use super::error::{finite, spline_knots, MotionError};
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct QuinticSpline {
-    x: Vec<f64>,
+    /// The knots, shared by every spline fitted by one [`QuinticKnots`].
+    x: Arc<[f64]>,
     y: Vec<f64>,
-    slope: Vec<f64>,
-    curvature: Vec<f64>,
+    /// Slope and second derivative at each knot, `[d_0, c_0, d_1, c_1, …]`.
+    derivatives: Vec<f64>,
 }
 
 /// Third and fourth derivatives at the start and at the end of an interval of length `h` whose
@@ -53,18 +56,27 @@ fn upper_coefficients(h: f64, [y0, d0, c0, y1, d1, c1]: [f64; 6]) -> [f64; 3] {
     ]
 }
 
+/// Sub-diagonals of the natural quintic spline's band matrix; as many super-diagonals.
+const BAND: usize = 3;
+/// Entries of a row of U after elimination with partial pivoting: the diagonal and `2 · BAND`
+/// super-diagonals.
+const U_WIDTH: usize = 2 * BAND + 1;
+
 /// The natural quintic spline's equations for one set of knots, factored once: every column of
 /// a table sampled at the same times is then fitted by a forward and a back substitution
 /// ([`QuinticKnots::interpolate`]), as OpenSim fits one `GCVSpline` per coordinate.
 #[derive(Debug, Clone, PartialEq)]
 pub struct QuinticKnots {
-    x: Vec<f64>,
-    /// The band matrix after elimination: U on and above the diagonal, the multipliers below.
-    lu: Banded,
-    /// The row each elimination step swapped in.
-    pivots: Vec<usize>,
-    /// `(row, knot, c)`: the right-hand side is `b[row] = Σ c·y[knot]`.
-    rhs_terms: Vec<(usize, usize, f64)>,
+    x: Arc<[f64]>,
+    /// Per knot `i`, the right-hand sides of its two rows as weights of
+    /// `(y_{i−1}, y_i, y_i, y_{i+1})`: the end of interval `i − 1`, then the start of interval `i`
+    /// (zero where the interval does not exist).
+    rhs: Vec<[[f64; 4]; 2]>,
+    /// Per elimination step `k`: the row it swapped in and its multipliers of rows `k + 1 ..= k + 3`
+    /// (zero beyond the last row).
+    steps: Vec<(usize, [f64; BAND])>,
+    /// Per row `k`, U from its diagonal on (zero beyond the last column).
+    upper: Vec<[f64; U_WIDTH]>,
 }
 
 impl QuinticKnots {
@@ -76,8 +88,8 @@ impl QuinticKnots {
         // fourth derivative conditions at knot i, scaled by h³ and h⁴ of a neighbouring interval
         // so that every row is of the order of the data.
         let size = 2 * n;
-        let mut band = Banded::new(size, 3, 3);
-        let mut rhs_terms = Vec::with_capacity(8 * n);
+        let mut band = Banded::new(size, BAND, BAND);
+        let mut rhs = vec![[[0.0; 4]; 2]; n];
         // The linear map from an interval's Hermite data to its end derivatives, column by column.
         let columns = |h: f64| -> [[f64; 4]; 6] {
             std::array::from_fn(|k| {
@@ -93,13 +105,14 @@ impl QuinticKnots {
                 let h = x[interval + 1] - x[interval];
                 let map = columns(h);
                 let knots = [interval, interval + 1];
+                let first_weight = if interval == i { 2 } else { 0 };
                 for (row_offset, &s) in scale.iter().enumerate() {
                     let row = 2 * i + row_offset;
                     for (k, col) in map.iter().enumerate() {
                         let coefficient = sign * s * col[which + row_offset];
                         let knot = knots[k / 3];
                         match k % 3 {
-                            0 => rhs_terms.push((row, knot, -coefficient)),
+                            0 => rhs[i][row_offset][first_weight + k / 3] = -coefficient,
                             slot => band.add(row, 2 * knot + slot - 1, coefficient),
                         }
                     }
@@ -121,16 +134,42 @@ impl QuinticKnots {
         let pivots = band.factor().ok_or(MotionError::Unreachable(
             "the quintic spline's equations are singular".to_string(),
         ))?;
+        let steps = pivots
+            .iter()
+            .enumerate()
+            .map(|(k, &pivot)| {
+                let multipliers = std::array::from_fn(|j| {
+                    let row = k + 1 + j;
+                    if row < size {
+                        band.rows[band.slot(row, k)]
+                    } else {
+                        0.0
+                    }
+                });
+                (pivot, multipliers)
+            })
+            .collect();
+        let upper = (0..size)
+            .map(|k| {
+                std::array::from_fn(|j| {
+                    if k + j < size {
+                        band.get(k, k + j)
+                    } else {
+                        0.0
+                    }
+                })
+            })
+            .collect();
         Ok(QuinticKnots {
-            x: x.to_vec(),
-            lu: band,
-            pivots,
-            rhs_terms,
+            x: x.into(),
+            rhs,
+            steps,
+            upper,
         })
     }
 
     /// The natural quintic spline through `(x[i], y[i])` for these knots `x`; `y` finite, one
-    /// value per knot.
+    /// value per knot. Allocates only the spline's values and derivatives.
     pub fn interpolate(&self, y: &[f64]) -> Result<QuinticSpline, MotionError> {
         let n = self.x.len();
         if y.len() != n {
@@ -143,17 +182,55 @@ impl QuinticKnots {
         for &yi in y {
             finite("spline ordinate", yi)?;
         }
-        let mut b = vec![0.0; 2 * n];
-        for &(row, knot, c) in &self.rhs_terms {
-            b[row] += c * y[knot];
-        }
-        self.lu.solve(&self.pivots, &mut b);
+        // The unknowns, padded with zeros that the zero multipliers and entries of U beyond the
+        // last row and column leave as they are, so that every step reads and writes a full band.
+        let size = 2 * n;
+        let mut b = vec![0.0; size + 2 * BAND];
+        self.right_hand_side(y, &mut b[..size]);
+        self.substitute(&mut b);
+        b.truncate(size);
         Ok(QuinticSpline {
-            x: self.x.clone(),
+            x: Arc::clone(&self.x),
             y: y.to_vec(),
-            slope: b.iter().step_by(2).copied().collect(),
-            curvature: b.iter().skip(1).step_by(2).copied().collect(),
+            derivatives: b,
         })
+    }
+
+    /// `b` (len `2n`) from the ordinates, row pair by row pair.
+    fn right_hand_side(&self, y: &[f64], b: &mut [f64]) {
+        let n = y.len();
+        let pair = |w: &[[f64; 4]; 2], [before, at, after]: [f64; 3]| {
+            w.map(|w| w[0] * before + w[1] * at + w[2] * at + w[3] * after)
+        };
+        let rows = b.chunks_exact_mut(2);
+        let windows = std::iter::once([y[0], y[0], y[1]])
+            .chain(y.windows(3).map(|w| [w[0], w[1], w[2]]))
+            .chain(std::iter::once([y[n - 2], y[n - 1], y[n - 1]]));
+        for ((rows, w), window) in rows.zip(&self.rhs).zip(windows) {
+            rows.copy_from_slice(&pair(w, window));
+        }
+    }
+
+    /// Solves `A x = b` in place (`b` padded with `2 · BAND` zeros): the row swaps and
+    /// multipliers of the elimination, then the back substitution through U.
+    fn substitute(&self, b: &mut [f64]) {
+        for (k, (pivot, multipliers)) in self.steps.iter().enumerate() {
+            b.swap(k, *pivot);
+            let (head, below) = b.split_at_mut(k + 1);
+            let bk = head[k];
+            for (r, m) in below[..BAND].iter_mut().zip(multipliers) {
+                *r -= m * bk;
+            }
+        }
+        for (k, u) in self.upper.iter().enumerate().rev() {
+            let (head, tail) = b.split_at_mut(k + 1);
+            let sum: f64 = u[1..]
+                .iter()
+                .zip(&tail[..U_WIDTH - 1])
+                .map(|(u, x)| u * x)
+                .sum();
+            head[k] = (head[k] - sum) / u[0];
+        }
     }
 }
 
@@ -184,28 +261,24 @@ impl QuinticSpline {
         if t < self.x[0] || t > self.x[n - 1] {
             let i = if t < self.x[0] { 0 } else { n - 1 };
             let u = t - self.x[i];
-            let (y, d, c) = (self.y[i], self.slope[i], self.curvature[i]);
+            let (y, [d, c]) = (self.y[i], self.derivatives_at(i));
             return (y + u * (d + 0.5 * c * u), d + c * u, c);
         }
         let i = self.x.partition_point(|&xi| xi <= t).clamp(1, n - 1) - 1;
         let h = self.x[i + 1] - self.x[i];
-        let (y0, d0, c0) = (self.y[i], self.slope[i], self.curvature[i]);
-        let [a3, a4, a5] = upper_coefficients(
-            h,
-            [
-                y0,
-                d0,
-                c0,
-                self.y[i + 1],
-                self.slope[i + 1],
-                self.curvature[i + 1],
-            ],
-        );
+        let (y0, [d0, c0]) = (self.y[i], self.derivatives_at(i));
+        let [d1, c1] = self.derivatives_at(i + 1);
+        let [a3, a4, a5] = upper_coefficients(h, [y0, d0, c0, self.y[i + 1], d1, c1]);
         let u = t - self.x[i];
         let value = y0 + u * (d0 + u * (0.5 * c0 + u * (a3 + u * (a4 + u * a5))));
         let first = d0 + u * (c0 + u * (3.0 * a3 + u * (4.0 * a4 + u * 5.0 * a5)));
         let second = c0 + u * (6.0 * a3 + u * (12.0 * a4 + u * 20.0 * a5));
         (value, first, second)
+    }
+
+    /// Slope and second derivative at knot `i`.
+    fn derivatives_at(&self, i: usize) -> [f64; 2] {
+        [self.derivatives[2 * i], self.derivatives[2 * i + 1]]
     }
 }
 
@@ -287,29 +360,6 @@ impl Banded {
         }
         Some(pivots)
     }
-
-    /// Solves `A x = b` in place from [`Banded::factor`]'s result.
-    fn solve(&self, pivots: &[usize], b: &mut [f64]) {
-        // Every entry read lies inside the band: its slot directly, without `get`'s test.
-        let n = self.n;
-        for (k, &pivot) in pivots.iter().enumerate() {
-            b.swap(k, pivot);
-            let last_row = (k + self.lower).min(n - 1);
-            for row in k + 1..=last_row {
-                b[row] -= self.rows[self.slot(row, k)] * b[k];
-            }
-        }
-        for k in (0..n).rev() {
-            let last_col = (k + self.width - self.lower - 1).min(n - 1);
-            let row = &self.rows[self.slot(k, k)..=self.slot(k, last_col)];
-            let sum: f64 = row[1..]
-                .iter()
-                .zip(&b[k + 1..=last_col])
-                .map(|(u, x)| u * x)
-                .sum();
-            b[k] = (b[k] - sum) / row[0];
-        }
-    }
 }
 
 #[cfg(test)]
@@ -375,14 +425,8 @@ mod tests {
         let y: Vec<f64> = x.iter().map(|t| (5.0 * t).cos()).collect();
         let s = QuinticSpline::interpolate(&x, &y).unwrap();
         let data = |i: usize| {
-            [
-                s.y[i],
-                s.slope[i],
-                s.curvature[i],
-                s.y[i + 1],
-                s.slope[i + 1],
-                s.curvature[i + 1],
-            ]
+            let ([d0, c0], [d1, c1]) = (s.derivatives_at(i), s.derivatives_at(i + 1));
+            [s.y[i], d0, c0, s.y[i + 1], d1, c1]
         };
         let ends: Vec<[f64; 4]> = (0..11)
             .map(|i| end_derivatives(x[i + 1] - x[i], data(i)))
