@@ -202,12 +202,16 @@ impl QuinticKnots {
         let pair = |w: &[[f64; 4]; 2], [before, at, after]: [f64; 3]| {
             w.map(|w| w[0] * before + w[1] * at + w[2] * at + w[3] * after)
         };
-        let rows = b.chunks_exact_mut(2);
-        let windows = std::iter::once([y[0], y[0], y[1]])
-            .chain(y.windows(3).map(|w| [w[0], w[1], w[2]]))
-            .chain(std::iter::once([y[n - 2], y[n - 1], y[n - 1]]));
-        for ((rows, w), window) in rows.zip(&self.rhs).zip(windows) {
-            rows.copy_from_slice(&pair(w, window));
+        // The end knots have one interval each: their missing neighbour has weight zero.
+        let mut knots = b.chunks_exact_mut(2).zip(&self.rhs);
+        if let Some((rows, w)) = knots.next() {
+            rows.copy_from_slice(&pair(w, [y[0], y[0], y[1]]));
+        }
+        for ((rows, w), window) in knots.by_ref().take(n - 2).zip(y.windows(3)) {
+            rows.copy_from_slice(&pair(w, [window[0], window[1], window[2]]));
+        }
+        if let Some((rows, w)) = knots.next() {
+            rows.copy_from_slice(&pair(w, [y[n - 2], y[n - 1], y[n - 1]]));
         }
     }
 
