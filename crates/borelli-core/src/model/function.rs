@@ -102,6 +102,8 @@ impl CoordinateFunction {
     }
 
     /// Value `f(q)` and the partial derivatives `∂f/∂qᵢ` written into `gradient` (len [`Self::arity`]).
+    /// A spline is solved at each call, without allocating up to 64 knots; a model's joints and
+    /// couplers keep theirs solved from when the model is built.
     pub fn evaluate(&self, q: &[f64], gradient: &mut [f64]) -> f64 {
         match self {
             CoordinateFunction::Constant { value } => *value,
@@ -304,8 +306,8 @@ fn evaluate_cubic(
     )
 }
 
-/// Runs `f` on a zeroed scratch buffer of `len` values: on the stack when the knots are few (all
-/// of OpenSim's models), on the heap beyond.
+/// Runs `f` on a zeroed scratch buffer of `len` values: on the stack up to 256 (a `SimmSpline`
+/// of 64 knots), on the heap beyond.
 fn with_scratch<R>(len: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
     let mut stack = [0.0; 4 * 64];
     match stack.get_mut(..len) {

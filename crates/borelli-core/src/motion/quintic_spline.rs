@@ -286,7 +286,7 @@ impl QuinticSpline {
     }
 }
 
-/// A square band matrix (`lower` sub-, `upper` super-diagonals), solved by Gaussian elimination
+/// A square band matrix (`lower` sub-, `upper` super-diagonals), factored by Gaussian elimination
 /// with partial pivoting; pivoting widens the upper band to `lower + upper`.
 #[derive(Debug, Clone, PartialEq)]
 struct Banded {
