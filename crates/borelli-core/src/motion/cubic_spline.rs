@@ -6,6 +6,8 @@
 //! `h_{i−1} m_{i−1} + 2 (h_{i−1} + h_i) m_i + h_i m_{i+1} = 6 (δ_i − δ_{i−1})`, `δ_i = (y_{i+1} − y_i) / h_i`,
 //! `m_0 = m_{n−1} = 0`, solved by the Thomas algorithm (the matrix is diagonally dominant).
 
+use std::sync::Arc;
+
 use super::error::{finite, spline_knots, MotionError};
 
 /// A natural cubic spline through knots `(x_i, y_i)`.
@@ -17,7 +19,8 @@ use super::error::{finite, spline_knots, MotionError};
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct CubicSpline {
-    x: Vec<f64>,
+    /// The knots, shared by every spline fitted by one [`CubicKnots`].
+    x: Arc<[f64]>,
     y: Vec<f64>,
     curvature: Vec<f64>,
 }
@@ -35,7 +38,7 @@ pub struct CubicSpline {
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct CubicKnots {
-    x: Vec<f64>,
+    x: Arc<[f64]>,
     /// Per interior unknown `k` (knot `k + 1`): the eliminated row's pivot and its upper entry
     /// divided by the pivot.
     pivot: Vec<f64>,
@@ -60,7 +63,7 @@ impl CubicKnots {
             upper.push(h(i) / p);
         }
         Ok(CubicKnots {
-            x: x.to_vec(),
+            x: x.into(),
             pivot,
             upper,
         })
@@ -102,7 +105,7 @@ impl CubicKnots {
             }
         }
         Ok(CubicSpline {
-            x: x.clone(),
+            x: Arc::clone(x),
             y: y.to_vec(),
             curvature,
         })

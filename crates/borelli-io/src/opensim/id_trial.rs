@@ -139,30 +139,17 @@ impl IdSetupTrial {
                 .clone()
                 .ok_or_else(|| missing("<coordinates_file>"))?,
         };
-        // The model and the two tables are independent until the trial is set up: the model
-        // is read on a second thread while this one reads the tables. Errors come in the order
-        // a reading one after the other would give them: the model's first.
-        let read_loads = || {
-            setup
-                .external_loads_file
-                .as_ref()
-                .map(|file| {
-                    read_external_loads_file(file)?
-                        .read_data(c3d)?
-                        .with_cubic_splines()
-                })
-                .transpose()
-        };
-        let (osim, table, loads) = std::thread::scope(|scope| {
-            let model = scope.spawn(|| read_osim_file(&model_file));
-            let table = read_storage_file(&coordinates_file);
-            let loads = read_loads();
-            let osim = model
-                .join()
-                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-            (osim, table, loads)
-        });
-        let (osim, table, loads) = (osim?, table?, loads?);
+        let osim = read_osim_file(&model_file)?;
+        let table = read_storage_file(&coordinates_file)?;
+        let loads = setup
+            .external_loads_file
+            .as_ref()
+            .map(|file| {
+                read_external_loads_file(file)?
+                    .read_data(c3d)?
+                    .with_cubic_splines()
+            })
+            .transpose()?;
         let settings = IdTrialSettings {
             lowpass_cutoff: setup.lowpass_cutoff_frequency_for_coordinates,
             time_range: setup.time_range,

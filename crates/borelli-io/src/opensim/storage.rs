@@ -8,6 +8,7 @@ use super::error::{OpenSimFileError, TableError};
 use super::text::{end_of, found, lines, read_text, Line, Numbers};
 use super::trc::is_c3d;
 use crate::c3d::{read_c3d_file, C3dSettings};
+use crate::fixed_decimal::push_fixed;
 
 /// A time-series table as OpenSim writes it in a `.mot` or `.sto` file: one column per label,
 /// one row per time stamp. Values are as the file has them: rotational columns are in degrees when
@@ -499,7 +500,9 @@ fn count(line: &Line, origin: &str, key: &str, value: &str) -> Result<usize, Ope
 /// `nColumns` (with time), `inDegrees`, `endheader`, the tab-separated label row starting with
 /// `time`, then tab-separated rows with `decimals` fixed decimals (OpenSim writes 8).
 pub fn write_storage(table: &Table, decimals: usize) -> String {
-    let mut out = String::new();
+    // A row: the numbers with their signs, points, decimals and separators.
+    let row = (table.labels.len() + 1) * (decimals + 8);
+    let mut out = String::with_capacity(256 + table.times.len() * row);
     // Writing to a String cannot fail.
     let _ = write_table(table, decimals, &mut out);
     out
@@ -521,12 +524,13 @@ fn write_table(table: &Table, decimals: usize, out: &mut String) -> std::fmt::Re
         write!(out, "\t{label}")?;
     }
     writeln!(out)?;
-    for (row, time) in table.times.iter().enumerate() {
-        write!(out, "{time:.decimals$}")?;
+    for (row, &time) in table.times.iter().enumerate() {
+        push_fixed(out, time, decimals);
         for column in &table.columns {
-            write!(out, "\t{:.decimals$}", column[row])?;
+            out.push('\t');
+            push_fixed(out, column[row], decimals);
         }
-        writeln!(out)?;
+        out.push('\n');
     }
     Ok(())
 }
