@@ -223,6 +223,24 @@ mod tests {
     }
 
     proptest::proptest! {
+        /// Any text of digits, points, signs, exponents and whitespace: each field as
+        /// `str::parse` reads it, or given back when it is not a number.
+        #[test]
+        fn any_row_is_read_field_by_field_as_the_standard_parser_reads_it(
+            row in "[0-9.+eE \t-]{0,48}",
+        ) {
+            let ours: Vec<_> = Numbers::new(&row).collect();
+            let fields: Vec<_> = row.split_whitespace().collect();
+            proptest::prop_assert_eq!(ours.len(), fields.len());
+            for (number, field) in ours.iter().zip(&fields) {
+                match (number, field.parse::<f64>()) {
+                    (Ok(ours), Ok(std)) => proptest::prop_assert_eq!(ours.to_bits(), std.to_bits()),
+                    (Err(text), Err(_)) => proptest::prop_assert_eq!(text, field),
+                    (ours, std) => proptest::prop_assert!(false, "{}: {:?} vs {:?}", field, ours, std),
+                }
+            }
+        }
+
         /// Decimals of up to 18 digits with the point anywhere: the fast path's quotient is the
         /// correctly rounded value (and beyond 15 digits the full parser's).
         #[test]
