@@ -222,6 +222,41 @@ impl PreparedFunction {
     }
 }
 
+impl PreparedFunction {
+    /// `q̇ᵀ (∂²f/∂q²) q̇` at `q` for the velocities `v` of the coordinates read: `f''(q) v²` for a
+    /// function of one coordinate (exactly, from the spline's cubic or the polynomial), zero for
+    /// the linear ones. Allocates nothing for a prepared function.
+    pub(crate) fn second_directional_derivative(&self, q: &[f64], v: &[f64]) -> f64 {
+        match self {
+            PreparedFunction::Direct(function) => match function {
+                CoordinateFunction::Constant { .. }
+                | CoordinateFunction::Linear { .. }
+                | CoordinateFunction::LinearCombination { .. } => 0.0,
+                CoordinateFunction::Polynomial { coefficients } => {
+                    // Horner's rule for the value and both derivatives together.
+                    let (mut f, mut df, mut ddf) = (0.0, 0.0, 0.0);
+                    for c in coefficients.iter().rev() {
+                        ddf = ddf * q[0] + 2.0 * df;
+                        df = df * q[0] + f;
+                        f = f * q[0] + c;
+                    }
+                    ddf * v[0] * v[0]
+                }
+                // Never made by `new`, which prepares these.
+                CoordinateFunction::NaturalCubicSpline { .. }
+                | CoordinateFunction::SimmSpline { .. }
+                | CoordinateFunction::Multiplier { .. } => {
+                    PreparedFunction::new(function).second_directional_derivative(q, v)
+                }
+            },
+            PreparedFunction::Spline(s) => s.second_derivative(q[0]) * v[0] * v[0],
+            PreparedFunction::Multiplier { scale, function } => {
+                scale * function.second_directional_derivative(q, v)
+            }
+        }
+    }
+}
+
 /// Scales the first `arity` partial derivatives, those a multiplier's function wrote.
 fn scale_gradient(scale: f64, gradient: &mut [f64], arity: usize) {
     for g in gradient.iter_mut().take(arity) {
@@ -271,6 +306,18 @@ impl PiecewiseCubic {
             coefficients: (0..x.len() - 1).map(interval).collect(),
             end_slopes,
         }
+    }
+
+    /// Second derivative at `t`: `2 c_i + 6 d_i u` on interval `i`, zero on the lines outside
+    /// the knots and for a two-knot spline.
+    fn second_derivative(&self, t: f64) -> f64 {
+        let n = self.x.len();
+        if t <= self.x[0] || t >= self.x[n - 1] {
+            return 0.0;
+        }
+        let i = self.x.partition_point(|&v| v <= t).clamp(1, n - 1) - 1;
+        let [_, c, d] = self.coefficients[i];
+        2.0 * c + 6.0 * d * (t - self.x[i])
     }
 
     /// Value and slope at `t`.
@@ -490,6 +537,30 @@ mod tests {
                 assert_relative_eq!(g[0], numeric_slope(f, q), epsilon = 1e-6);
             }
         }
+        // The second derivative (times v²) is the central difference of the slope, inside the
+        // knots and on the lines outside them; the linear combination's is zero.
+        for f in &functions {
+            let prepared = PreparedFunction::new(f);
+            for q in [-2.5, -1.3, 0.2, 0.7, 1.9, 2.4] {
+                let (h, v) = (1e-6, 1.5);
+                let slope = |q: f64| {
+                    let mut g = [0.0];
+                    prepared.evaluate(&[q], &mut g);
+                    g[0]
+                };
+                let numeric = (slope(q + h) - slope(q - h)) / (2.0 * h) * v * v;
+                let exact = prepared.second_directional_derivative(&[q], &[v]);
+                assert_relative_eq!(exact, numeric, epsilon = 1e-6, max_relative = 1e-6);
+            }
+        }
+        let combination = PreparedFunction::new(&CoordinateFunction::LinearCombination {
+            coefficients: vec![1.0, -2.0],
+            intercept: 0.5,
+        });
+        assert_eq!(
+            combination.second_directional_derivative(&[0.3, 0.4], &[1.0, 2.0]),
+            0.0
+        );
     }
 
     /// With four knots or more the end conditions match the third derivative of the cubic through

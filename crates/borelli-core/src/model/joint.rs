@@ -343,34 +343,16 @@ fn evaluate_sequence(
     (tail, c_j)
 }
 
-/// `q̇ᵀ (∂²f/∂q²) q̇` for one element: zero for linear functions, else a central difference of the gradient.
+/// `q̇ᵀ (∂²f/∂q²) q̇` for one element, from its function's exact second derivative.
 fn second_directional_derivative(e: &Element, q: &[f64], v: &[f64]) -> f64 {
-    match e.function {
-        PreparedFunction::Direct(
-            CoordinateFunction::Constant { .. }
-            | CoordinateFunction::Linear { .. }
-            | CoordinateFunction::LinearCombination { .. },
-        ) => 0.0,
-        _ => {
-            let m = e.coordinates.len();
-            let h = 1e-5;
-            let mut plus = [0.0; MAX_JOINT_DOF];
-            let mut minus = [0.0; MAX_JOINT_DOF];
-            let mut gp = [0.0; MAX_JOINT_DOF];
-            let mut gm = [0.0; MAX_JOINT_DOF];
-            for (a, &c) in e.coordinates.iter().enumerate() {
-                plus[a] = q[c] + h * v[c];
-                minus[a] = q[c] - h * v[c];
-            }
-            e.function.evaluate(&plus[..m], &mut gp[..m]);
-            e.function.evaluate(&minus[..m], &mut gm[..m]);
-            e.coordinates
-                .iter()
-                .enumerate()
-                .map(|(a, &c)| (gp[a] - gm[a]) / (2.0 * h) * v[c])
-                .sum()
-        }
+    let mut qe = [0.0; MAX_JOINT_DOF];
+    let mut ve = [0.0; MAX_JOINT_DOF];
+    for (a, &c) in e.coordinates.iter().enumerate() {
+        qe[a] = q[c];
+        ve[a] = v[c];
     }
+    let m = e.coordinates.len();
+    e.function.second_directional_derivative(&qe[..m], &ve[..m])
 }
 
 fn unit(i: usize) -> Vec3 {
