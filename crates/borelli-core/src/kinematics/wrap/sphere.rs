@@ -18,6 +18,18 @@ use crate::spatial::Vec3;
 use std::f64::consts::TAU;
 
 pub(super) fn wrap(radius: f64, quadrant: Quadrant, p: &Vec3, s: &Vec3) -> Outcome {
+    wrap_aligned_in(radius, quadrant, p, s, None)
+}
+
+/// [`wrap`], with the normal of the plane to wrap in when p, the centre and s lie in a line
+/// (a torus wraps such a segment in the meridian plane of the ball it is over).
+pub(super) fn wrap_aligned_in(
+    radius: f64,
+    quadrant: Quadrant,
+    p: &Vec3,
+    s: &Vec3,
+    aligned_normal: Option<&Vec3>,
+) -> Outcome {
     let r = radius;
     if !positive(r) {
         return Outcome::NoWrap;
@@ -34,12 +46,15 @@ pub(super) fn wrap(radius: f64, quadrant: Quadrant, p: &Vec3, s: &Vec3) -> Outco
     let mut normal = p.cross(s);
     if normal.norm() <= 1e-12 * np * ns {
         // p, the centre and s in a line: every plane through them holds a shortest path; take the
-        // one that turns toward the quadrant's axis, or else toward the coordinate axis least
-        // aligned with p.
+        // one given, or the one that turns toward the quadrant's axis, or else toward the
+        // coordinate axis least aligned with p.
         let axis = side(quadrant).map_or(e1.iamin(), |(k, _)| k);
         let mut w = Vec3::zeros();
         w[axis] = 1.0;
-        normal = e1.cross(&w);
+        normal = match aligned_normal {
+            Some(n) if n.cross(&e1).norm() > 1e-6 * n.norm() => n - n.dot(&e1) * e1,
+            _ => e1.cross(&w),
+        };
         if normal.norm() <= 1e-12 {
             let mut w = Vec3::zeros();
             w[e1.iamin()] = 1.0;

@@ -447,15 +447,19 @@ mod random {
         /// through a sphere or an ellipsoid always is (both ends outside).
         #[test]
         fn wraps_exactly_the_segments_through_the_surface(p in point(), s in point(), k in 0..2usize) {
+            let semi_axes = [Vec3::repeat(0.03), Vec3::new(0.045, 0.025, 0.03)][k];
             let shape = [sphere(0.03), ellipsoid(0.045, 0.025, 0.03)][k];
             prop_assume!(depth(&shape, &p) < 0.0 && depth(&shape, &s) < 0.0);
-            let through = (1..200).any(|i| depth(&shape, &(p + (i as f64 / 200.0) * (s - p))) > 1e-9);
+            // Scaled by the semi-axes the surface is the unit sphere and the segment a segment:
+            // its closest approach to the centre, exactly, says whether it passes through.
+            let (a, b) = (p.component_div(&semi_axes), s.component_div(&semi_axes));
+            let t = (-a.dot(&(b - a)) / (b - a).norm_squared()).clamp(0.0, 1.0);
+            let closest = (a + t * (b - a)).norm();
             let wrapped = wrap_segment(&shape, Quadrant::All, &p, &s).is_some();
-            if through {
+            if closest < 1.0 - 1e-9 {
                 prop_assert!(wrapped || (p.normalize().dot(&s.normalize()) - 1.0).abs() < 1e-4);
             }
-            let missed = (0..=200).all(|i| depth(&shape, &(p + (i as f64 / 200.0) * (s - p))) < -1e-9);
-            if missed {
+            if closest > 1.0 + 1e-9 {
                 prop_assert!(!wrapped);
             }
         }

@@ -73,17 +73,31 @@ pub(super) fn wrap(
     // The ball at azimuth ψ on the centre circle, and the path over it (None: it is missed).
     let ball = |psi: f64| -> Option<Wrapping> {
         let centre = Vec3::new(big_r * psi.cos(), big_r * psi.sin(), 0.0);
-        let w = sphere::wrap(r, Quadrant::All, &(p - centre), &(s - centre)).wrapping()?;
+        // A segment through the ball's centre wraps in the meridian plane, on the torus.
+        let meridian_normal = Vec3::new(-psi.sin(), psi.cos(), 0.0);
+        let w = sphere::wrap_aligned_in(
+            r,
+            Quadrant::All,
+            &(p - centre),
+            &(s - centre),
+            Some(&meridian_normal),
+        )
+        .wrapping()?;
         Some(Wrapping {
             first_tangent: w.first_tangent + centre,
             last_tangent: w.last_tangent + centre,
             arc_length: w.arc_length,
         })
     };
+    let psi0 = nearest.y.atan2(nearest.x);
+    // p, s and the axis in one meridian plane: the ball there holds the exact path, and its
+    // neighbours' (equally long to rounding) would wrap out of the plane.
+    if (p.x * s.y - p.y * s.x).abs() <= 1e-12 * p.norm() * s.norm() {
+        return ball(psi0).map_or(Outcome::NoWrap, Outcome::Mandatory);
+    }
     let length = |psi: f64| ball(psi).map_or((s - p).norm(), |w| w.path_length(p, s));
     // The torus holds every ball, so its shortest path is at least as long as each ball's: take
     // the ball whose path is longest, by golden-section search on ψ about the nearest approach.
-    let psi0 = nearest.y.atan2(nearest.x);
     let (mut lo, mut hi) = (psi0 - SEARCH, psi0 + SEARCH);
     for _ in 0..STEPS {
         let (m1, m2) = (hi - golden * (hi - lo), lo + golden * (hi - lo));
