@@ -12,8 +12,9 @@ use borelli_core::model::{Data, PathPointKind, PointKind, Quadrant, WrapMethod, 
 use borelli_core::muscle::{CurveSet, TendonModel};
 use borelli_core::spatial::Vec3;
 use borelli_io::opensim::{
-    read_ik_setup_file, read_osim_file, read_osim_str, read_storage_file, read_trc_file,
-    MotionType, OpenSimFileError, OsimModel, OsimMuscleKind,
+    read_ik_setup_file, read_osim_file, read_osim_file_parts, read_osim_str, read_osim_str_parts,
+    read_storage_file, read_trc_file, MotionType, OpenSimFileError, OsimModel, OsimMuscleKind,
+    OsimParts,
 };
 use proptest::prelude::*;
 
@@ -194,6 +195,78 @@ fn gait2354_has_23_coordinates_54_muscles_39_markers_and_weighs_72_6_kg() {
             .len(),
         3
     );
+}
+
+/// The skeleton alone, as inverse kinematics and dynamics read it: the same bodies, joints,
+/// coordinates and markers, the same poses, and no muscle nor muscle point.
+#[test]
+fn gait2354_read_without_its_muscles_is_the_same_skeleton() {
+    let Some(path) = fixture("gait2354/subject01_simbody.osim") else {
+        return;
+    };
+    let (all, skeleton) = (
+        read_osim_file(&path).unwrap(),
+        read_osim_file_parts(&path, OsimParts::SKELETON).unwrap(),
+    );
+    assert!(skeleton.muscles.is_empty() && skeleton.model.muscles().is_empty());
+    assert_eq!(skeleton.model.bodies(), all.model.bodies());
+    assert_eq!(skeleton.model.coordinates(), all.model.coordinates());
+    assert_eq!(skeleton.coordinates, all.coordinates);
+    let markers = |osim: &OsimModel| -> Vec<_> {
+        osim.model
+            .points()
+            .iter()
+            .filter(|p| p.kind == PointKind::Marker)
+            .cloned()
+            .collect()
+    };
+    assert_eq!(markers(&skeleton), markers(&all));
+    assert!(skeleton
+        .model
+        .points()
+        .iter()
+        .all(|p| p.kind == PointKind::Marker));
+    let q: Vec<f64> = all
+        .model
+        .coordinates()
+        .iter()
+        .map(|c| c.default_value + 0.1)
+        .collect();
+    let (mut a, mut b) = (Data::new(&all.model), Data::new(&skeleton.model));
+    forward_kinematics(&all.model, &mut a, &q).unwrap();
+    forward_kinematics(&skeleton.model, &mut b, &q).unwrap();
+    for body in 0..all.model.bodies().len() {
+        let id = borelli_core::model::BodyId(body);
+        assert_eq!(a.body_pose(id), b.body_pose(id), "body {body}");
+    }
+}
+
+/// Leaving the muscles out leaves the other forces reported.
+#[test]
+fn a_model_read_without_its_muscles_still_reports_its_other_forces() {
+    let text = r#"<OpenSimDocument Version="40000"><Model name="m">
+  <BodySet><objects><Body name="b"><mass>1</mass></Body></objects></BodySet>
+  <JointSet><objects><PinJoint name="j"><socket_parent_frame>ground_offset</socket_parent_frame>
+    <socket_child_frame>b_offset</socket_child_frame>
+    <coordinates><Coordinate name="q"/></coordinates>
+    <frames><PhysicalOffsetFrame name="ground_offset"><socket_parent>/ground</socket_parent></PhysicalOffsetFrame>
+      <PhysicalOffsetFrame name="b_offset"><socket_parent>/bodyset/b</socket_parent></PhysicalOffsetFrame></frames>
+  </PinJoint></objects></JointSet>
+  <ForceSet><objects>
+    <Thelen2003Muscle name="broken"><max_isometric_force>not a number</max_isometric_force></Thelen2003Muscle>
+    <CoordinateLimitForce name="limit"/>
+  </objects></ForceSet>
+</Model></OpenSimDocument>"#;
+    let osim = read_osim_str_parts(text, "m.osim", OsimParts::SKELETON).unwrap();
+    assert!(osim.muscles.is_empty());
+    assert_eq!(osim.warnings.len(), 1, "{:?}", osim.warnings);
+    assert!(
+        osim.warnings[0].component.contains("limit"),
+        "{:?}",
+        osim.warnings
+    );
+    // Read whole, the broken muscle is an error.
+    assert!(read_osim_str(text, "m.osim").is_err());
 }
 
 // The file writes the range −45° to 10° rounded to 6 decimals.

@@ -8,8 +8,8 @@ use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use borelli_io::opensim::{
-    read_external_loads_file, read_osim_file, read_storage_file, write_storage, IdSetupTrial,
-    IdTrial, IdTrialSettings,
+    read_external_loads_file, read_osim_file_parts, read_storage_file, write_storage, IdSetupTrial,
+    IdTrial, IdTrialSettings, OsimParts,
 };
 use serde_json::{json, Map, Value};
 
@@ -52,7 +52,7 @@ pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
                     args.model.model
                 );
             }
-            let osim = read_osim_file(model)?;
+            let osim = read_osim_file_parts(model, OsimParts::SKELETON)?;
             let table = read_storage_file(coordinates)?;
             let loads = args
                 .external_loads

@@ -15,8 +15,9 @@ use borelli_core::kinematics::KinematicsError;
 use borelli_core::model::{BodyId, Data, Model, PointId, RangeViolation};
 use borelli_core::spatial::Vec3;
 use borelli_io::opensim::{
-    ik_tool_settings, marker_tasks_for_all, read_ik_setup_file, read_marker_file, read_osim_file,
-    solve_ik_setup, solve_ik_trial, write_storage, IkTrial, IkTrialTasks, OsimModel,
+    ik_tool_settings, marker_tasks_for_all, read_ik_setup_file, read_marker_file,
+    read_osim_file_parts, solve_ik_setup, solve_ik_trial, write_storage, IkTrial, IkTrialTasks,
+    OsimModel, OsimParts,
 };
 use clap::{Args, ValueEnum};
 use serde_json::{json, Map, Value};
@@ -545,7 +546,7 @@ fn run_markers(markers_path: &Path, args: &IkArgs, global: &GlobalArgs) -> Resul
     if !model_path.to_ascii_lowercase().ends_with(".osim") {
         bail!("--markers needs an OpenSim model (.osim) for MODEL, not '{model_path}'");
     }
-    let model = read_osim_file(model_path)?;
+    let model = read_osim_file_parts(model_path, OsimParts::SKELETON)?;
     warn_model(&model, global);
     let markers = read_marker_file(markers_path, &args.c3d.settings())?;
     let mut tasks = IkTrialTasks {

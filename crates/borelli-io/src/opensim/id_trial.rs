@@ -18,7 +18,7 @@ use borelli_core::statics::{ExternalLoad, LoadFrame};
 
 use super::error::{OpenSimFileError, TableError};
 use super::external_loads::{read_external_loads_file, AppliedForce, LoadData};
-use super::model::{read_osim_file, MotionType, OsimModel};
+use super::model::{read_osim_file_parts, MotionType, OsimModel, OsimParts};
 use super::setup::{read_id_setup_file, IdSetup};
 use super::storage::{read_storage_file, Table};
 use crate::c3d::C3dSettings;
@@ -139,7 +139,7 @@ impl IdSetupTrial {
                 .clone()
                 .ok_or_else(|| missing("<coordinates_file>"))?,
         };
-        let osim = read_osim_file(&model_file)?;
+        let osim = read_osim_file_parts(&model_file, OsimParts::SKELETON)?;
         let table = read_storage_file(&coordinates_file)?;
         let loads = setup
             .external_loads_file

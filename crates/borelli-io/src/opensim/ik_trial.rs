@@ -20,7 +20,7 @@ use borelli_core::kinematics::inverse::{
 use borelli_core::model::{PointId, PointKind};
 
 use super::error::{IkTrialError, TableError};
-use super::model::{read_osim_file, MotionType, OsimModel};
+use super::model::{read_osim_file_parts, MotionType, OsimModel, OsimParts};
 use super::setup::{CoordinateTarget, IkCoordinateTask, IkMarkerTask, IkSetup};
 use super::storage::{read_storage_file, Table};
 use super::trc::{read_marker_file, MarkerTable};
@@ -296,7 +296,7 @@ pub fn solve_ik_setup(
 ) -> Result<IkSetupTrial, IkTrialError> {
     let model_file = required(setup, &setup.model_file, "model_file")?;
     let marker_file = required(setup, &setup.marker_file, "marker_file")?;
-    let model = read_osim_file(model_file)?;
+    let model = read_osim_file_parts(model_file, OsimParts::SKELETON)?;
     let markers = read_marker_file(marker_file, c3d)?;
     let needs_values = setup
         .coordinate_tasks

@@ -32,7 +32,8 @@ pub use ik_trial::{
     IkSetupTrial, IkTrial, IkTrialTasks,
 };
 pub use model::{
-    read_osim_file, read_osim_str, MotionType, OsimCoordinate, OsimModel, OsimWarning,
+    read_osim_file, read_osim_file_parts, read_osim_str, read_osim_str_parts, MotionType,
+    OsimCoordinate, OsimModel, OsimParts, OsimWarning,
 };
 pub use muscle::{OsimMuscle, OsimMuscleKind};
 pub use setup::{

@@ -86,6 +86,22 @@ impl fmt::Display for OsimWarning {
     }
 }
 
+/// Which parts of an `.osim` file to read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct OsimParts {
+    /// The `*Muscle` elements of the `ForceSet`. Marker inverse kinematics and inverse dynamics
+    /// never apply muscle forces (OpenSim's ID setups exclude them), so they leave the muscles
+    /// unread: a third of the model-reading time of a gait model. Other forces are still reported.
+    pub muscles: bool,
+}
+
+impl OsimParts {
+    /// Everything the reader represents.
+    pub const ALL: OsimParts = OsimParts { muscles: true };
+    /// The skeleton, markers and constraints: everything but the muscles.
+    pub const SKELETON: OsimParts = OsimParts { muscles: false };
+}
+
 /// Reads the `.osim` model at `path` (see [`read_osim_str`] for what is read and how).
 ///
 /// ```no_run
@@ -94,8 +110,16 @@ impl fmt::Display for OsimWarning {
 /// # Ok::<(), borelli_io::opensim::OpenSimFileError>(())
 /// ```
 pub fn read_osim_file(path: impl AsRef<Path>) -> Result<OsimModel, OpenSimFileError> {
+    read_osim_file_parts(path, OsimParts::ALL)
+}
+
+/// Reads the `parts` of the `.osim` model at `path` (see [`read_osim_str`]).
+pub fn read_osim_file_parts(
+    path: impl AsRef<Path>,
+    parts: OsimParts,
+) -> Result<OsimModel, OpenSimFileError> {
     let (text, file) = read_text(path.as_ref())?;
-    read_osim_str(&text, &file)
+    read_osim_str_parts(&text, &file, parts)
 }
 
 /// Reads an OpenSim 4 model from XML `text`; `origin` names it in errors and warnings.
@@ -134,6 +158,15 @@ pub fn read_osim_file(path: impl AsRef<Path>) -> Result<OsimModel, OpenSimFileEr
 /// than muscles, `BallJoint`/`FreeJoint` rotations (OpenSim integrates them as quaternions),
 /// and prescribed coordinates are each reported in [`OsimModel::warnings`].
 pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileError> {
+    read_osim_str_parts(text, origin, OsimParts::ALL)
+}
+
+/// Reads the `parts` of an OpenSim 4 model from XML `text` (see [`read_osim_str`]).
+pub fn read_osim_str_parts(
+    text: &str,
+    origin: &str,
+    parts: OsimParts,
+) -> Result<OsimModel, OpenSimFileError> {
     let xml = Xml::parse(text, origin)?;
     let model_node = xml.tool("Model")?;
     let mut reader = Reader {
@@ -193,7 +226,13 @@ pub fn read_osim_str(text: &str, origin: &str) -> Result<OsimModel, OpenSimFileE
         point_names.insert(point.name.clone());
         builder.add_point(point);
     }
-    let muscles = read_force_set(&mut reader, model_node, &mut builder, &mut point_names)?;
+    let muscles = read_force_set(
+        &mut reader,
+        model_node,
+        &mut builder,
+        &mut point_names,
+        parts,
+    )?;
     for set in [
         "ContactGeometrySet",
         "ControllerSet",

@@ -17,7 +17,7 @@ use borelli_core::spatial::Vec3;
 
 use super::error::OpenSimFileError;
 use super::function::read_function;
-use super::model::{objects, resolve_path, CoordinateRef, Reader};
+use super::model::{objects, resolve_path, CoordinateRef, OsimParts, Reader};
 use super::xml::child;
 
 /// Which OpenSim muscle class a muscle is.
@@ -61,7 +61,8 @@ pub struct OsimMuscle {
 }
 
 /// Reads the `ForceSet`: every `*Muscle` becomes a model muscle through the points of its path
-/// that the core represents, and an [`OsimMuscle`]; every other force is a warning.
+/// that the core represents, and an [`OsimMuscle`] (unless `parts` leaves the muscles out);
+/// every other force is a warning.
 ///
 /// Path points: each becomes a muscle attachment point at its `location` in its
 /// `socket_parent_frame`, named as in the file (or `muscle/point` when that name is taken). A
@@ -79,10 +80,14 @@ pub(super) fn read_force_set(
     model: Node,
     builder: &mut ModelBuilder,
     point_names: &mut HashSet<String>,
+    parts: OsimParts,
 ) -> Result<Vec<OsimMuscle>, OpenSimFileError> {
     let mut muscles = Vec::new();
     for force in objects(model, "ForceSet") {
         let tag = force.tag_name();
+        if tag.ends_with("Muscle") && !parts.muscles {
+            continue;
+        }
         if !tag.ends_with("Muscle") {
             reader.warn(
                 force,
