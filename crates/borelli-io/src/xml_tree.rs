@@ -68,9 +68,21 @@ pub(crate) struct Node<'d, 'a> {
 impl<'a> Document<'a> {
     /// Parses `text` into its tree of elements and text.
     pub fn parse(text: &'a str) -> Result<Document<'a>, XmlError> {
+        Self::parse_skipping(text, |_, _| false)
+    }
+
+    /// Parses `text`, keeping each element for which `skip(name, parent)` holds with its
+    /// attributes but without its content: a reader that never looks inside an element (a model's
+    /// muscles, for a tool that applies none) spares the work of building it. The skipped content
+    /// is read only as far as the element's end tag (the next end tag of its name at its depth of
+    /// elements of that name), not checked to be well formed.
+    pub fn parse_skipping(
+        text: &'a str,
+        skip: impl Fn(&str, Node<'_, 'a>) -> bool,
+    ) -> Result<Document<'a>, XmlError> {
         // A byte-order mark is not part of the document.
         let start = if text.starts_with('\u{feff}') { 3 } else { 0 };
-        Builder::new(text, start).run()
+        Builder::new(text, start).run(skip)
     }
 
     /// The document's one root element.
@@ -152,6 +164,14 @@ impl<'d, 'a> Node<'d, 'a> {
         self.attribute_data(name).map(|a| a.value_offset)
     }
 
+    /// The element the node is in; `None` for the root element.
+    pub fn parent(&self) -> Option<Node<'d, 'a>> {
+        self.data().parent.map(|index| Node {
+            document: self.document,
+            index,
+        })
+    }
+
     /// The node's children (elements and text) in order.
     pub fn children(&self) -> impl Iterator<Item = Node<'d, 'a>> + 'd {
         let document = self.document;
@@ -187,7 +207,7 @@ impl<'a> Builder<'a> {
         Builder {
             text,
             start,
-            reader: Reader::from_str(&text[start..]),
+            reader: Self::reader(&text[start..]),
             // About one node in 64 bytes of a model file and an attribute in 256: reserved so
             // that the arrays are not copied as they grow.
             document: Document {
@@ -197,6 +217,22 @@ impl<'a> Builder<'a> {
             open: Vec::new(),
             root_closed: false,
         }
+    }
+
+    /// A reader of `text` that leaves end tags to [`Builder::close`] to match: the builder knows
+    /// its open elements, and can so restart the reader after the content of a skipped element.
+    fn reader(text: &'a str) -> Reader<&'a [u8]> {
+        let mut reader = Reader::from_str(text);
+        let config = reader.config_mut();
+        config.check_end_names = false;
+        config.allow_unmatched_ends = true;
+        reader
+    }
+
+    /// Goes on reading at byte `offset`, where markup or text begins.
+    fn restart_at(&mut self, offset: usize) {
+        self.start = offset;
+        self.reader = Self::reader(&self.text[offset..]);
     }
 
     fn position(&self) -> usize {
@@ -210,7 +246,7 @@ impl<'a> Builder<'a> {
         }
     }
 
-    fn run(mut self) -> Result<Document<'a>, XmlError> {
+    fn run(mut self, skip: impl Fn(&str, Node<'_, 'a>) -> bool) -> Result<Document<'a>, XmlError> {
         loop {
             let before = self.position();
             let event = match self.reader.read_event() {
@@ -221,9 +257,31 @@ impl<'a> Builder<'a> {
                 }
             };
             match event {
-                Event::Start(tag) => self.element(before, tag.name().as_ref().len(), false)?,
+                Event::Start(tag) => {
+                    let name_len = tag.name().as_ref().len();
+                    let name = &self.text[before + 1..before + 1 + name_len];
+                    let skipped = match self.open.last() {
+                        Some(&parent) => skip(
+                            name,
+                            Node {
+                                document: &self.document,
+                                index: parent,
+                            },
+                        ),
+                        None => false,
+                    };
+                    self.element(before, name_len, false)?;
+                    if skipped {
+                        let after = end_of_content(self.text, self.position(), name)?;
+                        self.restart_at(after);
+                        self.close(after, name)?;
+                    }
+                }
                 Event::Empty(tag) => self.element(before, tag.name().as_ref().len(), true)?,
-                Event::End(_) => self.close(),
+                Event::End(tag) => {
+                    let name = &self.text[before + 2..before + 2 + tag.name().as_ref().len()];
+                    self.close(before, name)?;
+                }
                 // The text is borrowed from the document, which is UTF-8 already.
                 Event::Text(_) => {
                     let text = &self.text[before..self.position()];
@@ -303,12 +361,29 @@ impl<'a> Builder<'a> {
         Ok(())
     }
 
-    /// An end tag: quick-xml has checked that it matches the innermost open element.
-    fn close(&mut self) {
-        if let Some(index) = self.open.pop() {
-            self.document.nodes[index as usize].end = self.document.nodes.len() as u32;
-            self.root_closed |= self.open.is_empty();
+    /// An end tag `</name>` at byte `offset`, which must close the innermost open element.
+    fn close(&mut self, offset: usize, name: &str) -> Result<(), XmlError> {
+        let Some(index) = self.open.pop() else {
+            return Err(Self::error(
+                offset,
+                format!("an end tag </{name}> with no element open"),
+            ));
+        };
+        let end = self.document.nodes.len() as u32;
+        let node = &mut self.document.nodes[index as usize];
+        match node.kind {
+            Kind::Element { name: open, .. } if open == name => {}
+            Kind::Element { name: open, .. } => {
+                return Err(Self::error(
+                    offset,
+                    format!("an end tag </{name}> where </{open}> was expected"),
+                ))
+            }
+            Kind::Text(_) => {}
         }
+        node.end = end;
+        self.root_closed |= self.open.is_empty();
+        Ok(())
     }
 
     /// Text at byte `offset`: appended to the text just before it in the same element (text
@@ -370,6 +445,79 @@ impl<'a> Builder<'a> {
     }
 }
 
+/// The byte after the end tag of the element `<name>` whose content begins at byte `from`.
+///
+/// Markup is found by its `<`, which neither text nor attribute values may hold (XML 1.0 §2.4,
+/// §3.1), and told apart by what follows: comments, CDATA sections and processing instructions
+/// are passed over whole (§2.5–2.8), so that an end tag written inside them does not count; a
+/// start tag of the same name (its attribute values passed over whole, for they may hold `>`)
+/// opens a nested element of that name, unless empty (`/>`); an end tag of that name closes one;
+/// other tags are passed over to the next `<`.
+fn end_of_content(text: &str, from: usize, name: &str) -> Result<usize, XmlError> {
+    let bytes = text.as_bytes();
+    let name = name.as_bytes();
+    let unclosed = || XmlError {
+        offset: text.len(),
+        message: format!(
+            "the document ends before <{}> is closed",
+            String::from_utf8_lossy(name)
+        ),
+    };
+    // The byte after the first `needle` from byte `at`.
+    let find = |needle: &[u8], at: usize| {
+        let mut from = at;
+        loop {
+            let first = from + memchr::memchr(needle[0], &bytes[from..]).ok_or_else(unclosed)?;
+            if bytes[first..].starts_with(needle) {
+                return Ok(first + needle.len());
+            }
+            from = first + 1;
+        }
+    };
+    // Whether the tag name that begins at byte `at` is `name`.
+    let names_at = |at: usize| {
+        bytes[at..].starts_with(name)
+            && bytes
+                .get(at + name.len())
+                .is_some_and(|&b| matches!(b, b'>' | b'/' | b' ' | b'\t' | b'\n' | b'\r'))
+    };
+    let mut depth = 1usize;
+    let mut at = from;
+    loop {
+        let open = at + memchr::memchr(b'<', &bytes[at..]).ok_or_else(unclosed)?;
+        at = match bytes.get(open + 1) {
+            Some(b'!') if bytes[open..].starts_with(b"<!--") => find(b"-->", open + 4)?,
+            Some(b'!') if bytes[open..].starts_with(b"<![CDATA[") => find(b"]]>", open + 9)?,
+            Some(b'?') => find(b"?>", open + 2)?,
+            Some(b'/') if names_at(open + 2) => {
+                let end = find(b">", open + 2)?;
+                depth -= 1;
+                if depth == 0 {
+                    return Ok(end);
+                }
+                end
+            }
+            _ if names_at(open + 1) => {
+                // To the tag's `>`, outside quoted values.
+                let mut i = open + 1;
+                loop {
+                    i += memchr::memchr3(b'>', b'"', b'\'', &bytes[i..]).ok_or_else(unclosed)?;
+                    let quote = bytes[i];
+                    if quote == b'>' {
+                        break;
+                    }
+                    i += 2 + memchr::memchr(quote, &bytes[i + 1..]).ok_or_else(unclosed)?;
+                }
+                if bytes[i - 1] != b'/' {
+                    depth += 1;
+                }
+                i + 1
+            }
+            _ => open + 1,
+        };
+    }
+}
+
 /// An attribute's error, placed at byte `tag_offset` (the tag's first byte after `<`) plus the
 /// position the error gives within the tag.
 fn attribute_error(tag_offset: usize, error: &AttrError) -> XmlError {
@@ -395,6 +543,7 @@ fn attribute_error(tag_offset: usize, error: &AttrError) -> XmlError {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
 
     fn error_of(text: &str) -> XmlError {
         Document::parse(text).err().expect("an error")
@@ -458,5 +607,103 @@ mod tests {
         let document = Document::parse(text).unwrap();
         let b = document.root_element().children().next().unwrap();
         assert_eq!(&text[b.offset()..b.offset() + 2], "<b");
+    }
+
+    /// The tree in document order as lines of depth, tag, attributes and text, leaving out the
+    /// content of the elements for which `skipped(name, parent)` holds.
+    fn outline(document: &Document, skipped: &dyn Fn(&str, Node) -> bool) -> Vec<String> {
+        fn walk(
+            node: Node,
+            depth: usize,
+            skipped: &dyn Fn(&str, Node) -> bool,
+            out: &mut Vec<String>,
+        ) {
+            if let Some(text) = node.text() {
+                out.push(format!("{depth} text {text:?}"));
+                return;
+            }
+            let attributes: Vec<_> = ["x", "y"].iter().map(|k| node.attribute(k)).collect();
+            out.push(format!(
+                "{depth} <{}> {attributes:?} at {}",
+                node.tag_name(),
+                node.offset()
+            ));
+            if node.parent().is_some_and(|p| skipped(node.tag_name(), p)) {
+                return;
+            }
+            for child in node.children() {
+                walk(child, depth + 1, skipped, out);
+            }
+        }
+        let mut out = Vec::new();
+        walk(document.root_element(), 0, skipped, &mut out);
+        out
+    }
+
+    #[test]
+    fn a_skipped_element_keeps_its_attributes_and_loses_its_content() {
+        let text = "<r><a x='1>2'><b/><!-- </a> --><![CDATA[</a>]]><a y=\"/>\"><a/>t</a ></a>\n<b>u</b></r>";
+        let skip = |name: &str, _: Node| name == "a";
+        let document = Document::parse_skipping(text, skip).unwrap();
+        let root = document.root_element();
+        let children: Vec<_> = root.children().map(|c| c.tag_name()).collect();
+        assert_eq!(children, ["a", "b"]);
+        let a = root.children().next().unwrap();
+        assert_eq!(a.attribute("x"), Some("1>2"));
+        assert_eq!(a.children().count(), 0);
+        assert_eq!(a.parent().unwrap().tag_name(), "r");
+        let b = root.children().nth(1).unwrap();
+        assert_eq!(b.children().next().unwrap().text(), Some("u"));
+        assert_eq!(
+            outline(&document, &skip),
+            outline(&Document::parse(text).unwrap(), &skip)
+        );
+        // The root itself is never skipped; an unclosed skipped element is an error.
+        assert!(Document::parse_skipping("<a><a></a>", skip).is_err());
+        assert!(Document::parse_skipping("<r><a><!-- </a></r>", skip).is_err());
+        assert!(Document::parse_skipping("<r><a x=\"></a></r>", skip).is_err());
+    }
+
+    /// Elements named `a` or `b`, with attributes, text, comments and CDATA that hold markup (an
+    /// attribute value may hold `>`, never `<`).
+    fn element() -> impl Strategy<Value = String> {
+        let leaf = prop_oneof![
+            Just("t".to_string()),
+            Just("<!-- </a> <a> -->".to_string()),
+            Just("<![CDATA[</a><a>]]>".to_string()),
+            Just("<?pi </a>?>".to_string()),
+            Just("&lt;/a&gt;".to_string()),
+            Just("<a/>".to_string()),
+            Just("<b x='a>b'/>".to_string()),
+        ];
+        leaf.prop_recursive(4, 32, 4, |inner| {
+            (
+                prop_oneof![Just("a"), Just("b")],
+                prop_oneof![
+                    Just(""),
+                    Just(" x=\"a/>b\""),
+                    Just(" y='/>' x=\"1\""),
+                    Just(" y='>'"),
+                ],
+                prop_oneof![Just(""), Just(" "), Just("\n")],
+                proptest::collection::vec(inner, 0..4),
+            )
+                .prop_map(|(name, attributes, space, children)| {
+                    format!("<{name}{attributes}>{}</{name}{space}>", children.concat())
+                })
+        })
+    }
+
+    proptest::proptest! {
+        /// A document read with its `a` elements skipped is the whole document's tree without
+        /// their content.
+        #[test]
+        fn skipping_leaves_out_the_content_and_nothing_else(body in proptest::collection::vec(element(), 0..4)) {
+            let text = format!("<r>{}</r>", body.concat());
+            let skip = |name: &str, _: Node| name == "a";
+            let whole = Document::parse(&text).unwrap();
+            let skipped = Document::parse_skipping(&text, skip).unwrap();
+            proptest::prop_assert_eq!(outline(&skipped, &skip), outline(&whole, &skip));
+        }
     }
 }

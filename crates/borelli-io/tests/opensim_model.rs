@@ -509,6 +509,8 @@ proptest! {
                 Just("<"), Just("/>"), Just("</objects>"), Just("NaN"), Just(" 1e999"), Just("-"),
                 Just("<Constant><value>x</value></Constant>"), Just("/bodyset/nowhere"), Just(".."),
                 Just("<PathPoint name=\"p\"/>"), Just("0 0"), Just("true"), Just("é"),
+                Just("</Thelen2003Muscle>"), Just("<Thelen2003Muscle>"), Just("<!--"), Just("-->"),
+                Just("\""), Just("<![CDATA["),
             ],
             0..3,
         ),
@@ -523,7 +525,13 @@ proptest! {
             end -= 1;
         }
         let mutated = format!("{}{}{}", &text[..start], insert.concat(), &text[end..]);
-        if let Err(error) = read_osim_str(&mutated, "arm26.osim") {
+        let whole = read_osim_str(&mutated, "arm26.osim");
+        // Read without its muscles, whose content is then passed over unread.
+        let skeleton = read_osim_str_parts(&mutated, "arm26.osim", OsimParts::SKELETON);
+        if whole.is_ok() {
+            prop_assert!(skeleton.is_ok(), "{:?}", skeleton.err());
+        }
+        for error in [whole.err(), skeleton.err()].into_iter().flatten() {
             // A model error names an element when it names something the file declares.
             if !matches!(error, OpenSimFileError::Model { .. }) {
                 prop_assert!(line_of(&error) >= 1, "{}", error);

@@ -167,7 +167,15 @@ pub fn read_osim_str_parts(
     origin: &str,
     parts: OsimParts,
 ) -> Result<OsimModel, OpenSimFileError> {
-    let xml = Xml::parse(text, origin)?;
+    // A muscle left unread is not built: its element is kept, without its content.
+    let xml = Xml::parse_skipping(text, origin, |name, parent| {
+        !parts.muscles
+            && name.ends_with("Muscle")
+            && parent.has_tag_name("objects")
+            && parent
+                .parent()
+                .is_some_and(|set| set.has_tag_name("ForceSet"))
+    })?;
     let model_node = xml.tool("Model")?;
     let mut reader = Reader {
         xml: &xml,

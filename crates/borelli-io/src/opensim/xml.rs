@@ -25,7 +25,17 @@ pub(super) struct Xml<'a> {
 impl<'a> Xml<'a> {
     /// Parses `text`; `origin` names it in errors.
     pub fn parse(text: &'a str, origin: &'a str) -> Result<Xml<'a>, OpenSimFileError> {
-        let document = Document::parse(text).map_err(|e| OpenSimFileError::Xml {
+        Self::parse_skipping(text, origin, |_, _| false)
+    }
+
+    /// Parses `text`, keeping the elements for which `skip(name, parent)` holds without their
+    /// content (see [`Document::parse_skipping`]); `origin` names it in errors.
+    pub fn parse_skipping(
+        text: &'a str,
+        origin: &'a str,
+        skip: impl Fn(&str, Node<'_, 'a>) -> bool,
+    ) -> Result<Xml<'a>, OpenSimFileError> {
+        let document = Document::parse_skipping(text, skip).map_err(|e| OpenSimFileError::Xml {
             at: Location::at_offset(origin, text, e.offset),
             message: e.message,
         })?;
