@@ -72,43 +72,71 @@ impl CubicKnots {
     /// The natural cubic spline through `(x[i], y[i])` for these knots `x`; `y` finite, one
     /// value per knot.
     pub fn interpolate(&self, y: &[f64]) -> Result<CubicSpline, MotionError> {
+        let mut splines = self.interpolate_columns(&[y]).map_err(|(_, error)| error)?;
+        Ok(splines.remove(0))
+    }
+
+    /// The natural cubic spline of each column for these knots, as [`CubicKnots::interpolate`]
+    /// fits it, to the bit; a column that cannot be fitted is named by its index. The columns
+    /// are swept together, knot by knot: each column's sweep is a chain of divisions that waits
+    /// on the one before, and the columns' chains overlap.
+    pub fn interpolate_columns(
+        &self,
+        columns: &[&[f64]],
+    ) -> Result<Vec<CubicSpline>, (usize, MotionError)> {
         let (x, n) = (&self.x, self.x.len());
-        if y.len() != n {
-            return Err(MotionError::WrongLength {
-                what: "spline ordinates",
-                expected: n,
-                found: y.len(),
-            });
-        }
-        for &yi in y {
-            finite("spline ordinate", yi)?;
+        for (j, y) in columns.iter().enumerate() {
+            if y.len() != n {
+                return Err((
+                    j,
+                    MotionError::WrongLength {
+                        what: "spline ordinates",
+                        expected: n,
+                        found: y.len(),
+                    },
+                ));
+            }
+            for &yi in y.iter() {
+                finite("spline ordinate", yi).map_err(|e| (j, e))?;
+            }
         }
         // The sweep leaves each right-hand side in `curvature[k + 1]`; the back substitution
         // turns them into the knots' second derivatives, m_0 = m_{n−1} = 0 staying.
-        let mut curvature = vec![0.0; n];
+        let mut curvatures: Vec<Vec<f64>> = columns.iter().map(|_| vec![0.0; n]).collect();
         let m = self.pivot.len();
         if m > 0 {
             // Knot i = k + 1 with its intervals i − 1 and i; each slope is carried to the next knot.
-            let mut before = (x[1] - x[0], (y[1] - y[0]) / (x[1] - x[0]));
-            let mut prev_rhs = 0.0;
-            for (k, (xs, ys)) in x.windows(2).zip(y.windows(2)).skip(1).enumerate() {
-                let h = xs[1] - xs[0];
-                let slope = (ys[1] - ys[0]) / h;
-                let r = 6.0 * (slope - before.1);
-                prev_rhs = (r - before.0 * prev_rhs) / self.pivot[k];
-                curvature[k + 1] = prev_rhs;
-                before = (h, slope);
+            let mut h_before = x[1] - x[0];
+            let mut slope_before: Vec<f64> =
+                columns.iter().map(|y| (y[1] - y[0]) / h_before).collect();
+            let mut rhs_before = vec![0.0; columns.len()];
+            for k in 0..m {
+                let h = x[k + 2] - x[k + 1];
+                for (j, (y, curvature)) in columns.iter().zip(&mut curvatures).enumerate() {
+                    let slope = (y[k + 2] - y[k + 1]) / h;
+                    let r = 6.0 * (slope - slope_before[j]);
+                    let rhs = (r - h_before * rhs_before[j]) / self.pivot[k];
+                    curvature[k + 1] = rhs;
+                    (rhs_before[j], slope_before[j]) = (rhs, slope);
+                }
+                h_before = h;
             }
             for k in (0..m).rev() {
-                let next = curvature[k + 2];
-                curvature[k + 1] -= self.upper[k] * next;
+                for curvature in &mut curvatures {
+                    let next = curvature[k + 2];
+                    curvature[k + 1] -= self.upper[k] * next;
+                }
             }
         }
-        Ok(CubicSpline {
-            x: Arc::clone(x),
-            y: y.to_vec(),
-            curvature,
-        })
+        Ok(columns
+            .iter()
+            .zip(curvatures)
+            .map(|(y, curvature)| CubicSpline {
+                x: Arc::clone(x),
+                y: y.to_vec(),
+                curvature,
+            })
+            .collect())
     }
 }
 
@@ -191,6 +219,34 @@ mod tests {
         }
         assert!(knots.interpolate(&[1.0; 39]).is_err());
         assert!(knots.interpolate(&[f64::NAN; 40]).is_err());
+    }
+
+    #[test]
+    fn columns_fitted_together_are_each_fitted_as_alone() {
+        let x: Vec<f64> = (0..25)
+            .map(|i| 0.01 * i as f64 + 1e-3 * (i % 3) as f64)
+            .collect();
+        let knots = CubicKnots::new(&x).unwrap();
+        let columns: Vec<Vec<f64>> = (0..5)
+            .map(|j| {
+                x.iter()
+                    .map(|t| (9.0 * t + j as f64).sin() * (1.0 + j as f64))
+                    .collect()
+            })
+            .collect();
+        let slices: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+        let together = knots.interpolate_columns(&slices).unwrap();
+        for (spline, y) in together.iter().zip(&columns) {
+            assert_eq!(spline, &knots.interpolate(y).unwrap());
+        }
+        let mut bad = columns.clone();
+        bad[3][7] = f64::INFINITY;
+        let slices: Vec<&[f64]> = bad.iter().map(Vec::as_slice).collect();
+        assert!(matches!(
+            knots.interpolate_columns(&slices),
+            Err((3, MotionError::NotFinite { .. }))
+        ));
+        assert!(knots.interpolate_columns(&[]).unwrap().is_empty());
     }
 
     /// The natural spline's second derivatives by dense Gaussian elimination of the full

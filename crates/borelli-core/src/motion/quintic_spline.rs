@@ -171,23 +171,11 @@ impl QuinticKnots {
     /// The natural quintic spline through `(x[i], y[i])` for these knots `x`; `y` finite, one
     /// value per knot. Allocates only the spline's values and derivatives.
     pub fn interpolate(&self, y: &[f64]) -> Result<QuinticSpline, MotionError> {
-        let n = self.x.len();
-        if y.len() != n {
-            return Err(MotionError::WrongLength {
-                what: "spline ordinates",
-                expected: n,
-                found: y.len(),
-            });
-        }
-        for &yi in y {
-            finite("spline ordinate", yi)?;
-        }
-        // The unknowns, padded with zeros that the zero multipliers and entries of U beyond the
-        // last row and column leave as they are, so that every step reads and writes a full band.
-        let size = 2 * n;
+        self.check(y)?;
+        let size = 2 * y.len();
         let mut b = vec![0.0; size + 2 * BAND];
-        self.right_hand_side(y, &mut b[..size]);
-        self.substitute(&mut b);
+        self.right_hand_side(y, |row, value| b[row] = value);
+        self.substitute(&mut b, 1);
         b.truncate(size);
         Ok(QuinticSpline {
             x: Arc::clone(&self.x),
@@ -196,44 +184,106 @@ impl QuinticKnots {
         })
     }
 
-    /// `b` (len `2n`) from the ordinates, row pair by row pair.
-    fn right_hand_side(&self, y: &[f64], b: &mut [f64]) {
-        let n = y.len();
-        let pair = |w: &[[f64; 4]; 2], [before, at, after]: [f64; 3]| {
-            w.map(|w| w[0] * before + w[1] * at + w[2] * at + w[3] * after)
-        };
-        // The end knots have one interval each: their missing neighbour has weight zero.
-        let mut knots = b.chunks_exact_mut(2).zip(&self.rhs);
-        if let Some((rows, w)) = knots.next() {
-            rows.copy_from_slice(&pair(w, [y[0], y[0], y[1]]));
+    /// The natural quintic spline of each column for these knots, as
+    /// [`QuinticKnots::interpolate`] fits it, to the bit; a column that cannot be fitted is
+    /// named by its index. The columns are substituted together, row by row: each column's back
+    /// substitution is a chain of sums and divisions that waits on the rows below, and the
+    /// columns' chains overlap.
+    pub fn interpolate_columns(
+        &self,
+        columns: &[&[f64]],
+    ) -> Result<Vec<QuinticSpline>, (usize, MotionError)> {
+        for (j, y) in columns.iter().enumerate() {
+            self.check(y).map_err(|e| (j, e))?;
         }
-        for ((rows, w), window) in knots.by_ref().take(n - 2).zip(y.windows(3)) {
-            rows.copy_from_slice(&pair(w, [window[0], window[1], window[2]]));
+        // The unknowns of every column, row-major (`b[row · width + column]`).
+        let (size, width) = (2 * self.x.len(), columns.len());
+        let mut b = vec![0.0; (size + 2 * BAND) * width];
+        for (j, y) in columns.iter().enumerate() {
+            self.right_hand_side(y, |row, value| b[row * width + j] = value);
         }
-        if let Some((rows, w)) = knots.next() {
-            rows.copy_from_slice(&pair(w, [y[n - 2], y[n - 1], y[n - 1]]));
-        }
+        self.substitute(&mut b, width);
+        Ok(columns
+            .iter()
+            .enumerate()
+            .map(|(j, y)| QuinticSpline {
+                x: Arc::clone(&self.x),
+                y: y.to_vec(),
+                derivatives: (0..size).map(|row| b[row * width + j]).collect(),
+            })
+            .collect())
     }
 
-    /// Solves `A x = b` in place (`b` padded with `2 · BAND` zeros): the row swaps and
-    /// multipliers of the elimination, then the back substitution through U.
-    fn substitute(&self, b: &mut [f64]) {
+    /// Checks that `y` has one finite value per knot.
+    fn check(&self, y: &[f64]) -> Result<(), MotionError> {
+        if y.len() != self.x.len() {
+            return Err(MotionError::WrongLength {
+                what: "spline ordinates",
+                expected: self.x.len(),
+                found: y.len(),
+            });
+        }
+        for &yi in y {
+            finite("spline ordinate", yi)?;
+        }
+        Ok(())
+    }
+
+    /// The right-hand side of the equations (`2n` rows) from the ordinates `y`, row pair by row
+    /// pair, each row given to `set`.
+    fn right_hand_side(&self, y: &[f64], mut set: impl FnMut(usize, f64)) {
+        let n = y.len();
+        let mut pair = |knot: usize, [before, at, after]: [f64; 3]| {
+            for (row, w) in self.rhs[knot].iter().enumerate() {
+                set(
+                    2 * knot + row,
+                    w[0] * before + w[1] * at + w[2] * at + w[3] * after,
+                );
+            }
+        };
+        // The end knots have one interval each: their missing neighbour has weight zero.
+        pair(0, [y[0], y[0], y[1]]);
+        for (i, window) in y.windows(3).enumerate() {
+            pair(i + 1, [window[0], window[1], window[2]]);
+        }
+        pair(n - 1, [y[n - 2], y[n - 1], y[n - 1]]);
+    }
+
+    /// Solves `A x = b` in place for `width` right-hand sides at once (`b` row-major, padded
+    /// with zero rows that the zero multipliers and entries of U beyond the last row and column
+    /// leave as they are, so that every step reads and writes a full band): the row swaps and
+    /// multipliers of the elimination, then the back substitution through U, each row's sum
+    /// taken in the same order for every column.
+    fn substitute(&self, b: &mut [f64], width: usize) {
         for (k, (pivot, multipliers)) in self.steps.iter().enumerate() {
-            b.swap(k, *pivot);
-            let (head, below) = b.split_at_mut(k + 1);
-            let bk = head[k];
-            for (r, m) in below[..BAND].iter_mut().zip(multipliers) {
-                *r -= m * bk;
+            if *pivot != k {
+                for j in 0..width {
+                    b.swap(k * width + j, pivot * width + j);
+                }
+            }
+            let (head, below) = b.split_at_mut((k + 1) * width);
+            let bk = &head[k * width..];
+            for (row, m) in below.chunks_exact_mut(width).zip(multipliers) {
+                for (r, bk) in row.iter_mut().zip(bk) {
+                    *r -= m * bk;
+                }
             }
         }
-        for (k, u) in self.upper.iter().enumerate().rev() {
-            let (head, tail) = b.split_at_mut(k + 1);
-            let sum: f64 = u[1..]
-                .iter()
-                .zip(&tail[..U_WIDTH - 1])
-                .map(|(u, x)| u * x)
-                .sum();
-            head[k] = (head[k] - sum) / u[0];
+        // Eight columns at a time, their sums on the stack.
+        for block in (0..width).step_by(8) {
+            let columns = block..(block + 8).min(width);
+            for (k, u) in self.upper.iter().enumerate().rev() {
+                let mut sums = [-0.0; 8];
+                for (j, &u) in u[1..].iter().enumerate() {
+                    let row = &b[(k + 1 + j) * width..][columns.clone()];
+                    for (sum, x) in sums.iter_mut().zip(row) {
+                        *sum += u * x;
+                    }
+                }
+                for (x, sum) in b[k * width..][columns.clone()].iter_mut().zip(&sums) {
+                    *x = (*x - sum) / u[0];
+                }
+            }
         }
     }
 }
@@ -397,6 +447,33 @@ mod tests {
         assert!(knots.interpolate(&bad).is_err());
         assert!(QuinticKnots::new(&[0.0, 1.0]).is_err());
         assert!(QuinticKnots::new(&[0.0, 1.0, 1.0]).is_err());
+    }
+
+    /// Eleven columns: a block of eight and a block of three in the back substitution.
+    #[test]
+    fn columns_fitted_together_are_each_fitted_as_alone() {
+        let x = uneven_knots(33);
+        let knots = QuinticKnots::new(&x).unwrap();
+        let columns: Vec<Vec<f64>> = (0..11)
+            .map(|j| {
+                x.iter()
+                    .map(|t| (j as f64 * t + 0.3).sin() * (1.0 + j as f64))
+                    .collect()
+            })
+            .collect();
+        let slices: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+        let together = knots.interpolate_columns(&slices).unwrap();
+        assert_eq!(together.len(), 11);
+        for (spline, y) in together.iter().zip(&columns) {
+            assert_eq!(spline, &knots.interpolate(y).unwrap());
+        }
+        let mut bad = columns.clone();
+        bad[9].pop();
+        let slices: Vec<&[f64]> = bad.iter().map(Vec::as_slice).collect();
+        assert!(matches!(
+            knots.interpolate_columns(&slices),
+            Err((9, MotionError::WrongLength { found: 32, .. }))
+        ));
     }
 
     #[test]

@@ -168,9 +168,7 @@ impl LoadData {
     /// The same loads evaluated, as OpenSim evaluates them, by a natural cubic spline through
     /// each column the forces use instead of linearly (FORMATS.md §4).
     pub fn with_cubic_splines(mut self) -> Result<LoadData, OpenSimFileError> {
-        let mut splines = vec![None; self.table.columns().len()];
-        // Every column shares the table's times: one elimination of the spline's system.
-        let mut knots = None;
+        let mut used = vec![false; self.table.columns().len()];
         for bound in &self.forces {
             for columns in [
                 bound.force_columns,
@@ -181,24 +179,33 @@ impl LoadData {
             .flatten()
             {
                 for column in columns {
-                    if splines[column].is_none() {
-                        let invalid = |e: MotionError| OpenSimFileError::Invalid {
-                            at: Location::file(self.origin.clone()),
-                            expected: format!(
-                                "a column '{}' a cubic spline can interpolate",
-                                self.table.labels()[column]
-                            ),
-                            found: e.to_string(),
-                        };
-                        if knots.is_none() {
-                            knots = Some(CubicKnots::new(self.table.times()).map_err(invalid)?);
-                        }
-                        if let Some(knots) = &knots {
-                            let values = &self.table.columns()[column];
-                            splines[column] = Some(knots.interpolate(values).map_err(invalid)?);
-                        }
-                    }
+                    used[column] = true;
                 }
+            }
+        }
+        let used: Vec<usize> = (0..used.len()).filter(|&c| used[c]).collect();
+        let mut splines = vec![None; self.table.columns().len()];
+        if !used.is_empty() {
+            let invalid = |column: usize, e: MotionError| OpenSimFileError::Invalid {
+                at: Location::file(self.origin.clone()),
+                expected: format!(
+                    "a column '{}' a cubic spline can interpolate",
+                    self.table.labels()[column]
+                ),
+                found: e.to_string(),
+            };
+            // Every column shares the table's times: one elimination of the spline's system,
+            // and the columns fitted together.
+            let knots = CubicKnots::new(self.table.times()).map_err(|e| invalid(used[0], e))?;
+            let values: Vec<&[f64]> = used
+                .iter()
+                .map(|&c| self.table.columns()[c].as_slice())
+                .collect();
+            let fitted = knots
+                .interpolate_columns(&values)
+                .map_err(|(j, e)| invalid(used[j], e))?;
+            for (column, spline) in used.into_iter().zip(fitted) {
+                splines[column] = Some(spline);
             }
         }
         self.splines = splines;

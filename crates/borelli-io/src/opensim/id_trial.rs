@@ -241,9 +241,8 @@ impl IdTrial {
             let mean = (times[times.len() - 1] - times[0]) / (times.len() - 1) as f64;
             if mean - dt > f64::EPSILON {
                 let resampled = resample_times(&times, dt);
-                let knots = QuinticKnots::new(&times).map_err(|e| signal("time", e))?;
-                for (column, name) in columns.iter_mut().zip(&names) {
-                    let spline = knots.interpolate(column).map_err(|e| signal(name, e))?;
+                let splines = fit_quintic(&times, &columns, &names, signal)?;
+                for (column, spline) in columns.iter_mut().zip(&splines) {
                     *column = resampled.iter().map(|&t| spline.evaluate(t).0).collect();
                 }
                 times = resampled;
@@ -259,12 +258,7 @@ impl IdTrial {
                 }
             }
         }
-        let knots = QuinticKnots::new(&times).map_err(|e| signal("time", e))?;
-        let splines = columns
-            .iter()
-            .zip(&names)
-            .map(|(column, name)| knots.interpolate(column).map_err(|e| signal(name, e)))
-            .collect::<Result<Vec<_>, _>>()?;
+        let splines = fit_quintic(&times, &columns, &names, signal)?;
         let (first, last) = (times[0], times[times.len() - 1]);
         let (start, end) = settings.time_range.unwrap_or(recorded);
         let (start, end) = (start.max(first), end.min(last));
@@ -496,6 +490,21 @@ fn body_id(osim: &OsimModel, force: &AppliedForce, name: &str) -> Result<BodyId,
             force: force.name.to_string(),
             body: name.to_string(),
         })
+}
+
+/// The natural quintic spline of each column (named by `names` in errors) at knots `times`,
+/// fitted together on one factorization.
+fn fit_quintic(
+    times: &[f64],
+    columns: &[Vec<f64>],
+    names: &[&str],
+    signal: impl Fn(&str, MotionError) -> IdTrialError,
+) -> Result<Vec<QuinticSpline>, IdTrialError> {
+    let knots = QuinticKnots::new(times).map_err(|e| signal("time", e))?;
+    let columns: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+    knots
+        .interpolate_columns(&columns)
+        .map_err(|(j, e)| signal(names[j], e))
 }
 
 fn smallest_step(times: &[f64]) -> f64 {

@@ -223,11 +223,12 @@ mod tests {
     }
 
     proptest::proptest! {
-        /// Any text of digits, points, signs, exponents and whitespace: each field as
+        /// Any text of digits, points, signs, exponents, whitespace and the bytes either side of the
+        /// digits (`/`, `:`): each field as
         /// `str::parse` reads it, or given back when it is not a number.
         #[test]
         fn any_row_is_read_field_by_field_as_the_standard_parser_reads_it(
-            row in "[0-9.+eE \t-]{0,48}",
+            row in "[0-9.+eE \t:/-]{0,48}",
         ) {
             let ours: Vec<_> = Numbers::new(&row).collect();
             let fields: Vec<_> = row.split_whitespace().collect();
