@@ -133,37 +133,78 @@ const EXACT_POWERS_OF_TEN: [f64; 23] = [
 /// `nan`): `None`, for the full parser. Returns the value and the byte after it.
 fn plain_decimal(bytes: &[u8], start: usize) -> Option<(f64, usize)> {
     let negative = bytes.get(start) == Some(&b'-');
-    let rest = &bytes[start + usize::from(negative)..];
-    let mut mantissa = 0u64;
-    let mut digits = |from: usize| {
-        let mut end = from;
-        while let Some(digit) = rest
-            .get(end)
-            .map(|b| b.wrapping_sub(b'0'))
-            .filter(|&d| d < 10)
-        {
-            mantissa = mantissa.wrapping_mul(10).wrapping_add(u64::from(digit));
-            end += 1;
-        }
-        end
-    };
-    let whole = digits(0);
-    let (end, decimals) = if rest.get(whole) == Some(&b'.') {
-        let end = digits(whole + 1);
-        (end, end - whole - 1)
+    let whole_start = start + usize::from(negative);
+    let (whole, whole_end) = digits(bytes, whole_start, 0);
+    let (mantissa, end, decimals) = if bytes.get(whole_end) == Some(&b'.') {
+        let (mantissa, end) = digits(bytes, whole_end + 1, whole);
+        (mantissa, end, end - whole_end - 1)
     } else {
-        (whole, 0)
+        (whole, whole_end, 0)
     };
-    let count = whole + decimals;
-    let ends_field = rest.get(end).is_none_or(u8::is_ascii_whitespace);
+    let count = whole_end - whole_start + decimals;
+    let ends_field = bytes.get(end).is_none_or(u8::is_ascii_whitespace);
     // A digit before or after the point, no more than 15 in all.
     if !ends_field || count == 0 || count > 15 {
         return None;
     }
     let value = mantissa as f64 / EXACT_POWERS_OF_TEN[decimals];
-    let end = start + usize::from(negative) + end;
     Some((if negative { -value } else { value }, end))
 }
+
+/// The run of decimal digits from byte `at`, appended to `mantissa` (`mantissa · 10^k + run`,
+/// wrapping: the caller counts the digits), and the byte after the run. Eight bytes are read as
+/// one word where the text has them: the digits are the bytes `b` with `b − '0' < 10`, found by
+/// the high bit of `(b − '0') | (b − '0' + 0x76)`; the run's digits are combined in pairs, fours
+/// and eights by three multiplications (the SWAR method of Lemire, "Faster parsing of
+/// floating-point numbers", 2021).
+fn digits(bytes: &[u8], mut at: usize, mut mantissa: u64) -> (u64, usize) {
+    const ZEROS: u64 = u64::from_le_bytes([b'0'; 8]);
+    const TO_HIGH_BIT: u64 = u64::from_le_bytes([0x76; 8]);
+    const HIGH_BITS: u64 = u64::from_le_bytes([0x80; 8]);
+    while let Some(word) = bytes.get(at..at + 8) {
+        let word = u64::from_le_bytes(word.try_into().expect("eight bytes"));
+        let offsets = word.wrapping_sub(ZEROS);
+        let not_digits = (offsets | offsets.wrapping_add(TO_HIGH_BIT)) & HIGH_BITS;
+        let run = (not_digits.trailing_zeros() / 8) as usize;
+        if run == 0 {
+            return (mantissa, at);
+        }
+        // The run's digits in the top bytes, most significant lowest, zeros below them.
+        let mut value = offsets << (8 * (8 - run) as u32);
+        value = (value.wrapping_mul(10) + (value >> 8)) & 0x00ff_00ff_00ff_00ff;
+        value = (value.wrapping_mul(1 + (100 << 16)) >> 16) & 0x0000_ffff_0000_ffff;
+        value = value.wrapping_mul(1 + (10_000 << 32)) >> 32;
+        mantissa = mantissa
+            .wrapping_mul(EXACT_POWERS_OF_TEN_U64[run])
+            .wrapping_add(value);
+        at += run;
+        if run < 8 {
+            return (mantissa, at);
+        }
+    }
+    while let Some(digit) = bytes
+        .get(at)
+        .map(|b| b.wrapping_sub(b'0'))
+        .filter(|&d| d < 10)
+    {
+        mantissa = mantissa.wrapping_mul(10).wrapping_add(u64::from(digit));
+        at += 1;
+    }
+    (mantissa, at)
+}
+
+/// 10⁰ to 10⁸ as integers.
+const EXACT_POWERS_OF_TEN_U64: [u64; 9] = [
+    1,
+    10,
+    100,
+    1_000,
+    10_000,
+    100_000,
+    1_000_000,
+    10_000_000,
+    100_000_000,
+];
 
 impl<'a> Iterator for Numbers<'a> {
     type Item = Result<f64, &'a str>;
