@@ -167,14 +167,16 @@ pub fn read_osim_str_parts(
     origin: &str,
     parts: OsimParts,
 ) -> Result<OsimModel, OpenSimFileError> {
-    // A muscle left unread is not built: its element is kept, without its content.
+    // What is never read is not built: geometry, and muscles left unread; their elements are
+    // kept, without their content.
     let xml = Xml::parse_skipping(text, origin, |name, parent| {
-        !parts.muscles
-            && name.ends_with("Muscle")
-            && parent.has_tag_name("objects")
-            && parent
-                .parent()
-                .is_some_and(|set| set.has_tag_name("ForceSet"))
+        matches!(name, "attached_geometry" | "FrameGeometry")
+            || !parts.muscles
+                && name.ends_with("Muscle")
+                && parent.has_tag_name("objects")
+                && parent
+                    .parent()
+                    .is_some_and(|set| set.has_tag_name("ForceSet"))
     })?;
     let model_node = xml.tool("Model")?;
     let mut reader = Reader {
