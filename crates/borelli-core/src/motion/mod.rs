@@ -27,7 +27,7 @@ pub use filter::{butterworth_lowpass, effective_cutoff, pad_mirrored};
 pub use linear::LinearRamp;
 pub use profile::{rate_times, sample_times, MotionProfile, MotionState, Samples, MAX_SAMPLES};
 pub use quintic::Quintic;
-pub use quintic_spline::{QuinticKnots, QuinticSpline};
+pub use quintic_spline::{KnotPosition, QuinticKnots, QuinticSpline};
 pub use trajectory::{
     CoordinateMotion, CoordinateRange, JointSamples, JointTrajectory, Profile, ProfileKind,
     TrajectorySpec,

@@ -31,6 +31,16 @@ pub struct QuinticSpline {
     derivatives: Vec<f64>,
 }
 
+/// Where a time lies among a spline's knots ([`QuinticSpline::position`]): its interval, or
+/// `None` outside the knots.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KnotPosition {
+    t: f64,
+    interval: Option<usize>,
+    /// The address of the knots it was found among.
+    knots: usize,
+}
+
 /// Third and fourth derivatives at the start and at the end of an interval of length `h` whose
 /// Hermite data are `[y0, d0, c0, y1, d1, c1]`: `[s'''(0), s''''(0), s'''(h), s''''(h)]`.
 fn end_derivatives(h: f64, data: [f64; 6]) -> [f64; 4] {
@@ -311,14 +321,39 @@ impl QuinticSpline {
     /// Value, first and second derivative at `t` (units of y, per unit of x, per unit of x²).
     /// Outside the knots, the quadratic continuation of the end interval.
     pub fn evaluate(&self, t: f64) -> (f64, f64, f64) {
+        self.evaluate_at(self.position(t))
+    }
+
+    /// Where `t` lies among the knots: found once, it serves every spline fitted to the same
+    /// knots (by one [`QuinticKnots`]), which [`QuinticSpline::evaluate_at`] then evaluates
+    /// without a search of its own.
+    pub fn position(&self, t: f64) -> KnotPosition {
         let n = self.x.len();
-        if t < self.x[0] || t > self.x[n - 1] {
-            let i = if t < self.x[0] { 0 } else { n - 1 };
+        let interval = if t < self.x[0] || t > self.x[n - 1] {
+            None
+        } else {
+            Some(self.x.partition_point(|&xi| xi <= t).clamp(1, n - 1) - 1)
+        };
+        KnotPosition {
+            t,
+            interval,
+            knots: Arc::as_ptr(&self.x).cast::<f64>() as usize,
+        }
+    }
+
+    /// [`QuinticSpline::evaluate`] at a position found by [`QuinticSpline::position`] of a
+    /// spline with the same knots; a position among other knots is found again.
+    pub fn evaluate_at(&self, at: KnotPosition) -> (f64, f64, f64) {
+        if at.knots != Arc::as_ptr(&self.x).cast::<f64>() as usize {
+            return self.evaluate_at(self.position(at.t));
+        }
+        let t = at.t;
+        let Some(i) = at.interval else {
+            let i = if t < self.x[0] { 0 } else { self.x.len() - 1 };
             let u = t - self.x[i];
             let (y, [d, c]) = (self.y[i], self.derivatives_at(i));
             return (y + u * (d + 0.5 * c * u), d + c * u, c);
-        }
-        let i = self.x.partition_point(|&xi| xi <= t).clamp(1, n - 1) - 1;
+        };
         let h = self.x[i + 1] - self.x[i];
         let (y0, [d0, c0]) = (self.y[i], self.derivatives_at(i));
         let [d1, c1] = self.derivatives_at(i + 1);
@@ -474,6 +509,28 @@ mod tests {
             knots.interpolate_columns(&slices),
             Err((9, MotionError::WrongLength { found: 32, .. }))
         ));
+    }
+
+    /// A position found on one spline serves every spline of the same knots, inside and outside
+    /// them; one found among other knots is found again.
+    #[test]
+    fn a_position_serves_every_spline_of_the_same_knots() {
+        let x = uneven_knots(20);
+        let knots = QuinticKnots::new(&x).unwrap();
+        let (a, b) = (
+            knots
+                .interpolate(&x.iter().map(|t| t.sin()).collect::<Vec<_>>())
+                .unwrap(),
+            knots
+                .interpolate(&x.iter().map(|t| t * t * t).collect::<Vec<_>>())
+                .unwrap(),
+        );
+        let other = QuinticSpline::interpolate(&[0.0, 0.5, 3.0], &[1.0, 2.0, 0.0]).unwrap();
+        for t in [x[0] - 0.1, x[0], 0.37, x[7], x[19], x[19] + 0.2] {
+            let position = a.position(t);
+            assert_eq!(b.evaluate_at(position), b.evaluate(t), "t = {t}");
+            assert_eq!(other.evaluate_at(position), other.evaluate(t), "t = {t}");
+        }
     }
 
     #[test]

@@ -242,8 +242,13 @@ impl IdTrial {
             if mean - dt > f64::EPSILON {
                 let resampled = resample_times(&times, dt);
                 let splines = fit_quintic(&times, &columns, &names, signal)?;
+                // The columns share their knots: each time is placed among them once.
+                let positions: Vec<_> = match splines.first() {
+                    Some(spline) => resampled.iter().map(|&t| spline.position(t)).collect(),
+                    None => Vec::new(),
+                };
                 for (column, spline) in columns.iter_mut().zip(&splines) {
-                    *column = resampled.iter().map(|&t| spline.evaluate(t).0).collect();
+                    *column = positions.iter().map(|&p| spline.evaluate_at(p).0).collect();
                 }
                 times = resampled;
             }
@@ -335,8 +340,12 @@ impl IdTrial {
 
     /// [`IdTrial::state_at`] into buffers of len nv.
     fn state_into(&self, time: f64, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        // The splines share their knots: the time is placed among them once.
+        let Some(position) = self.splines.first().map(|s| s.position(time)) else {
+            return;
+        };
         for (i, spline) in self.splines.iter().enumerate() {
-            (q[i], v[i], a[i]) = spline.evaluate(time);
+            (q[i], v[i], a[i]) = spline.evaluate_at(position);
         }
     }
 
