@@ -6,9 +6,10 @@
 Makes (once) a venv in a temporary folder with `pip install opensim` and re-runs itself there,
 builds `borelli` in release, and runs the same setup (`subject01_Setup_InverseDynamics.xml`, with
 `OutputReference/subject01_walk1_ik.mot` as the coordinates, see FORMATS.md section 6) in both,
-each writing into a temporary folder. Prints, per engine, the best of --repeats times of the
-whole run (reading the model and data, filtering, splining, solving, writing) in ms per frame,
-and the largest difference between the two outputs as a fraction of each column's range.
+each writing into a temporary folder. The engines take turns (one OpenSim run, then three of
+Borelli's), so that a busy spell of the machine slows both. Prints, per engine, the best time of
+the whole run (reading the model and data, filtering, splining, solving, writing) in ms per
+frame, and the largest difference between the two outputs as a fraction of each column's range.
 
 OpenSim's tool is timed in process (constructed, model read and run inside the timer, Python's
 import of OpenSim outside). Borelli is timed three ways: the whole process from Python (its start
@@ -27,6 +28,8 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
+# Borelli's runs after each of OpenSim's.
+BORELLI_RUNS = 3
 VENV = Path(os.environ.get("BORELLI_OPENSIM_VENV", Path(tempfile.gettempdir()) / "borelli-opensim-venv"))
 
 
@@ -52,44 +55,44 @@ def read_sto(path):
     return {label: [r[i] for r in rows] for i, label in enumerate(labels)}
 
 
-def run_borelli(binary, setup, coordinates, out_dir, repeats):
-    best, in_process_ms, solve_ms, frames = float("inf"), float("inf"), float("inf"), None
-    output = out_dir / "borelli_id.sto"
-    for _ in range(repeats):
+def run_borelli(binary, setup, coordinates, output):
+    """One run of `borelli id --setup`: (whole process s, in-process ms/frame, solve ms/frame, frames)."""
+    t0 = time.perf_counter()
+    done = subprocess.run(
+        [str(binary), "id", "--setup", str(setup), "--coordinates", str(coordinates),
+         "--output", str(output), "--format", "json", "--quiet"],
+        check=True, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    report = json.loads(done.stdout)
+    return wall, report["run_ms_per_frame"], report["ms_per_frame"], report["frames"]
+
+
+class OpenSimRun:
+    """OpenSim's InverseDynamicsTool on the setup, run in this process."""
+
+    def __init__(self, setup, coordinates, out_dir):
+        # OpenSim opens opensim.log in the working directory on import: keep it in the temporary
+        # folder, out of the repository and the fixtures.
+        os.chdir(out_dir)
+        import opensim
+
+        opensim.Logger.removeFileSink()
+        opensim.Logger.setLevelString("error")
+        self.opensim, self.setup, self.coordinates, self.out_dir = opensim, setup, coordinates, out_dir
+
+    def once(self):
+        """Seconds for one run: the tool constructed (model read), run and its output written."""
+        # The Python tool resolves the setup's relative paths against the working directory.
+        os.chdir(self.setup.parent)
         t0 = time.perf_counter()
-        done = subprocess.run(
-            [str(binary), "id", "--setup", str(setup), "--coordinates", str(coordinates),
-             "--output", str(output), "--format", "json", "--quiet"],
-            check=True, capture_output=True, text=True)
-        best = min(best, time.perf_counter() - t0)
-        report = json.loads(done.stdout)
-        frames = report["frames"]
-        in_process_ms = min(in_process_ms, report["run_ms_per_frame"])
-        solve_ms = min(solve_ms, report["ms_per_frame"])
-    return best, in_process_ms, solve_ms, frames, output
-
-
-def run_opensim(setup, coordinates, out_dir, repeats):
-    # OpenSim opens opensim.log in the working directory on import: keep it in the temporary
-    # folder, out of the repository and the fixtures.
-    os.chdir(out_dir)
-    import opensim
-
-    opensim.Logger.removeFileSink()
-    opensim.Logger.setLevelString("error")
-    # The Python tool resolves the setup's relative paths against the working directory.
-    os.chdir(setup.parent)
-    best = float("inf")
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        tool = opensim.InverseDynamicsTool(str(setup))
-        tool.setCoordinatesFileName(str(coordinates))
-        tool.setResultsDir(str(out_dir))
+        tool = self.opensim.InverseDynamicsTool(str(self.setup))
+        tool.setCoordinatesFileName(str(self.coordinates))
+        tool.setResultsDir(str(self.out_dir))
         tool.setOutputGenForceFileName("opensim_id.sto")
         tool.run()
-        best = min(best, time.perf_counter() - t0)
-    os.chdir(out_dir)
-    return best, out_dir / "opensim_id.sto"
+        seconds = time.perf_counter() - t0
+        os.chdir(self.out_dir)
+        return seconds
 
 
 def main():
@@ -113,8 +116,16 @@ def main():
 
     with tempfile.TemporaryDirectory() as tmp:
         out_dir = Path(tmp)
-        b_wall, b_run, b_solve, frames, b_out = run_borelli(binary, setup, coordinates, out_dir, args.repeats)
-        o_wall, o_out = run_opensim(setup, coordinates, out_dir, args.repeats)
+        b_out, o_out = out_dir / "borelli_id.sto", out_dir / "opensim_id.sto"
+        opensim_run = OpenSimRun(setup, coordinates, out_dir)
+        # The engines take turns, so that both see the machine as it is at the time: each
+        # OpenSim run is followed by BORELLI_RUNS of Borelli's (which are 60 times shorter).
+        b_wall = b_run = b_solve = o_wall = float("inf")
+        for _ in range(args.repeats):
+            o_wall = min(o_wall, opensim_run.once())
+            for _ in range(BORELLI_RUNS):
+                wall, run_ms, solve_ms, frames = run_borelli(binary, setup, coordinates, b_out)
+                b_wall, b_run, b_solve = min(b_wall, wall), min(b_run, run_ms), min(b_solve, solve_ms)
         ours, theirs = read_sto(b_out), read_sto(o_out)
         worst = []
         for label, ref in theirs.items():
@@ -125,7 +136,8 @@ def main():
             worst.append((diff / span, label))
         worst.sort(reverse=True)
 
-    print(f"gait2354 walk, {frames} frames, best of {args.repeats}")
+    print(f"gait2354 walk, {frames} frames, best of {args.repeats} (OpenSim) "
+          f"and {args.repeats * BORELLI_RUNS} (Borelli), taking turns")
     o_ms, b_ms = 1e3 * o_wall / frames, 1e3 * b_wall / frames
     print(f"  OpenSim  in process     {o_ms:8.3f} ms per frame  (InverseDynamicsTool constructed and run)")
     print(f"  Borelli  in process     {b_run:8.3f} ms per frame  {o_ms / b_run:5.1f}x  (setup read to output written)")
