@@ -214,7 +214,7 @@ fn ik_with_markers_and_weights_solves_the_arm26_trial() {
 
 /// arm26 with `r_shoulder_elev = 0.3 r_elbow_flex + 0.1` (a `CoordinateCouplerConstraint` put
 /// into its empty `<ConstraintSet>`): `fk --set` of the elbow moves the shoulder, and setting the
-/// shoulder itself is an error naming the coupler.
+/// shoulder itself is an error naming the coupler; a trajectory of the elbow moves the shoulder.
 #[test]
 fn fk_of_a_coupled_arm26_moves_the_shoulder_with_the_elbow() {
     let Some(path) = shared::shared_file("fixtures/opensim/arm26/arm26.osim") else {
@@ -267,4 +267,53 @@ fn fk_of_a_coupled_arm26_moves_the_shoulder_with_the_elbow() {
         ),
         "{stderr}"
     );
+
+    // A trajectory of the elbow moves the shoulder with it, speed and acceleration too.
+    let out = dir.path().join("id");
+    let o = Command::new(env!("CARGO_BIN_EXE_borelli"))
+        .args([
+            "id",
+            &model,
+            "--trajectory",
+            "cycloidal:r_elbow_flex=0..90:1s",
+        ])
+        .args(["--samples", "9", "--output"])
+        .arg(&out)
+        .output()
+        .expect("the borelli binary runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut rows = csv::Reader::from_path(out.join("id.csv")).unwrap();
+    let header = rows.headers().unwrap().clone();
+    let column = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let mut moving = 0;
+    for row in rows.records() {
+        let row = row.unwrap();
+        let value = |name: &str| row[column(name)].parse::<f64>().unwrap();
+        for (shoulder, elbow, offset) in [
+            (
+                "r_shoulder_elev_deg",
+                "r_elbow_flex_deg",
+                0.1f64.to_degrees(),
+            ),
+            (
+                "r_shoulder_elev_speed_deg_s",
+                "r_elbow_flex_speed_deg_s",
+                0.0,
+            ),
+            (
+                "r_shoulder_elev_acceleration_deg_s2",
+                "r_elbow_flex_acceleration_deg_s2",
+                0.0,
+            ),
+        ] {
+            let expected = 0.3 * value(elbow) + offset;
+            assert!(
+                (value(shoulder) - expected).abs() < 1e-5,
+                "{shoulder}: {} vs {expected}",
+                value(shoulder)
+            );
+        }
+        moving += usize::from(value("r_shoulder_elev_speed_deg_s").abs() > 1.0);
+    }
+    assert!(moving > 3);
 }

@@ -353,3 +353,100 @@ fn trajectory_spec_errors_say_what_is_wrong() {
         Err(MotionError::WrongLength { what: "q", .. })
     ));
 }
+
+/// A planar chain whose second joint follows the first through a spline and whose third follows
+/// the second linearly (a chain of couplers).
+fn coupled_chain() -> borelli_core::model::Model {
+    use borelli_core::model::{CoordinateFunction, CoordinateSpec, CouplerSpec};
+    use borelli_core::spatial::Transform;
+    let mut b = ModelBuilder::new("coupled chain");
+    for name in ["a", "b", "c"] {
+        b.add_body(BodySpec {
+            name: name.into(),
+            mass: 1.0,
+            centre_of_mass: Vec3::new(0.1, 0.0, 0.0),
+            inertia: Mat3::identity() * 0.01,
+        });
+    }
+    for (name, parent, child, x) in [
+        ("q1", "ground", "a", 0.0),
+        ("q2", "a", "b", 0.3),
+        ("q3", "b", "c", 0.25),
+    ] {
+        b.add_joint(
+            JointSpec::new(name, JointKind::Revolute { axis: Vec3::z() }, parent, child)
+                .at(Transform::from_translation(Vec3::new(x, 0.0, 0.0)))
+                .with_coordinates(vec![CoordinateSpec::new(name, [-3.0, 3.0])]),
+        );
+    }
+    b.add_coupler(CouplerSpec {
+        name: "second_follows_first".into(),
+        dependent: "q2".into(),
+        independent: "q1".into(),
+        function: CoordinateFunction::SimmSpline {
+            x: vec![-1.0, 0.0, 0.5, 1.0, 2.0],
+            y: vec![0.2, -0.1, 0.4, 0.3, 0.9],
+        },
+    });
+    b.add_coupler(CouplerSpec {
+        name: "third_follows_second".into(),
+        dependent: "q3".into(),
+        independent: "q2".into(),
+        function: CoordinateFunction::Linear {
+            slope: -0.5,
+            intercept: 0.05,
+        },
+    });
+    b.build().unwrap()
+}
+
+/// Driving an independent coordinate moves the coordinates that follow it, with velocities and
+/// accelerations that are the time derivatives of their positions (the chain rule through a
+/// spline); a coordinate that follows another cannot be driven.
+#[test]
+fn a_trajectory_moves_the_coordinates_that_follow_the_one_it_drives() {
+    let model = coupled_chain();
+    let profile = ProfileKind::Cycloidal.build(-0.5, 1.5, 2.0).unwrap();
+    let trajectory = JointTrajectory::new(&model, vec![("q1".into(), profile)]).unwrap();
+    let (nq, nv) = (model.nq(), model.nv());
+    let state = |t: f64| {
+        let (mut q, mut v, mut a) = (vec![0.0; nq], vec![0.0; nv], vec![0.0; nv]);
+        trajectory.evaluate(t, &mut q, &mut v, &mut a).unwrap();
+        (q, v, a)
+    };
+    let mut moved = 0.0f64;
+    for k in 1..20 {
+        // Off the spline's knots, where its third derivative jumps.
+        let t = 0.1 * f64::from(k) + 0.0137;
+        let h = 1e-5;
+        let ((q, v, a), (q_plus, v_plus, _), (q_minus, v_minus, _)) =
+            (state(t), state(t + h), state(t - h));
+        let mut copy = q.clone();
+        model.enforce_couplers(&mut copy);
+        assert_eq!(copy, q, "positions follow at t = {t}");
+        for i in 1..3 {
+            let v_fd = (q_plus[i] - q_minus[i]) / (2.0 * h);
+            let a_fd = (v_plus[i] - v_minus[i]) / (2.0 * h);
+            assert!(
+                (v[i] - v_fd).abs() < 1e-6,
+                "v[{i}] {} vs {v_fd} at t = {t}",
+                v[i]
+            );
+            assert!(
+                (a[i] - a_fd).abs() < 1e-4,
+                "a[{i}] {} vs {a_fd} at t = {t}",
+                a[i]
+            );
+        }
+        moved = moved.max(a[1].abs());
+    }
+    assert!(
+        moved > 0.1,
+        "the spline's curvature shows in the acceleration"
+    );
+    let profile = ProfileKind::Linear.build(0.0, 1.0, 1.0).unwrap();
+    assert!(matches!(
+        JointTrajectory::new(&model, vec![("q3".into(), profile)]),
+        Err(MotionError::Coupled { ref independent, .. }) if independent == "q2"
+    ));
+}

@@ -3,7 +3,8 @@
 //! translations and the patella of Rajagopal et al. 2015 follow the knee angle this way).
 //!
 //! A coupler removes one degree of freedom: kinematics that set coordinates apply
-//! [`Model::enforce_couplers`], and inverse kinematics eliminates the dependent coordinate, its
+//! [`Model::enforce_couplers`], a joint trajectory moves each dependent coordinate with its
+//! velocity and acceleration by the chain rule ([`Model::enforce_coupler_motion`]), and inverse kinematics eliminates the dependent coordinate, its
 //! Jacobian column carried to the independent one's by the chain rule
 //! `∂e/∂q_ind += f'(q_ind) ∂e/∂q_dep` ([`Model::coupler_slopes`]). Inverse dynamics ignores
 //! couplers, as OpenSim's does, so a dependent coordinate keeps its own generalized force.
@@ -44,6 +45,8 @@ pub struct CoordinateCoupler {
     pub root: CoordinateId,
     /// `(q index of dependent, q index of independent)`.
     pub(crate) q_indices: (usize, usize),
+    /// `(v index of dependent, v index of independent)`.
+    pub(crate) v_indices: (usize, usize),
     /// Index in [`Model::couplers`] of the coupler whose dependent is `independent`.
     pub(crate) through: Option<usize>,
     /// `function`, its splines solved once.
@@ -72,6 +75,14 @@ impl Model {
         }
     }
 
+    /// Sets every dependent coordinate's position, velocity and acceleration from its independent
+    /// one's: `q_dep = f(q_ind)`, `q̇_dep = f'(q_ind) q̇_ind` and
+    /// `q̈_dep = f''(q_ind) q̇_ind² + f'(q_ind) q̈_ind` (the chain rule), chains in order; `q` len
+    /// `nq`, `v` and `a` len `nv`. Allocates nothing.
+    pub fn enforce_coupler_motion(&self, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        enforce_motion(&self.couplers, q, v, a);
+    }
+
     /// The total derivative `d q_dep / d q_root` of each coupler at `q` (len `nq`), in
     /// [`Model::couplers`] order, into `slopes` (len `couplers().len()`): `f'(q_ind)` times the
     /// slope of the coupler `q_ind` follows, if any (the chain rule). Allocates nothing.
@@ -83,6 +94,25 @@ impl Model {
             c.prepared.evaluate(&[q[ind]], &mut gradient);
             slopes[i] = gradient[0] * c.through.map_or(1.0, |p| slopes[p]);
         }
+    }
+}
+
+/// [`Model::enforce_coupler_motion`] for `couplers` (in [`Model::couplers`] order).
+pub(crate) fn enforce_motion(
+    couplers: &[CoordinateCoupler],
+    q: &mut [f64],
+    v: &mut [f64],
+    a: &mut [f64],
+) {
+    let mut slope = [0.0];
+    for c in couplers {
+        let ((q_dep, q_ind), (v_dep, v_ind)) = (c.q_indices, c.v_indices);
+        let (x, rate) = (q[q_ind], v[v_ind]);
+        slope[0] = 0.0;
+        q[q_dep] = c.prepared.evaluate(&[x], &mut slope);
+        let curvature = c.prepared.second_directional_derivative(&[x], &[rate]);
+        v[v_dep] = slope[0] * rate;
+        a[v_dep] = curvature + slope[0] * a[v_ind];
     }
 }
 
@@ -190,6 +220,10 @@ pub(crate) fn resolve_couplers(
             function: specs[i].function.clone(),
             root,
             q_indices: (dep_q, ind_q),
+            v_indices: (
+                coordinates[dependent.0].v_index,
+                coordinates[independent.0].v_index,
+            ),
             through,
             prepared: PreparedFunction::new(&specs[i].function),
         });

@@ -2,7 +2,7 @@
 //! muscles, built by name through [`ModelBuilder`] (Pinocchio's Model/Data split: Carpentier et al. 2019).
 
 mod builder;
-mod coupler;
+pub(crate) mod coupler;
 mod data;
 mod error;
 mod function;

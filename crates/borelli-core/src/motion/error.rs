@@ -30,6 +30,16 @@ pub enum MotionError {
     /// driven on its own.
     #[error("coordinate '{name}' is part of a quaternion and cannot be driven on its own")]
     NotDrivable { name: String },
+    /// A coordinate that follows another through a coupler, so cannot be driven on its own.
+    #[error(
+        "coordinate '{name}' follows '{independent}' through coupler '{coupler}' and cannot be \
+         driven on its own; drive '{independent}'"
+    )]
+    Coupled {
+        name: String,
+        coupler: String,
+        independent: String,
+    },
     /// A coordinate named twice in one trajectory.
     #[error("coordinate '{name}' is driven twice")]
     DuplicateCoordinate { name: String },

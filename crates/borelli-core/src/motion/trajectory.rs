@@ -10,7 +10,8 @@ use super::error::MotionError;
 use super::linear::LinearRamp;
 use super::profile::{rate_times, sample_times, MotionProfile};
 use super::quintic::Quintic;
-use crate::model::{CoordinateId, CoordinateKind, Model};
+use crate::model::coupler::enforce_motion;
+use crate::model::{CoordinateCoupler, CoordinateId, CoordinateKind, Model};
 
 /// The shape of a scalar motion between two values.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -159,6 +160,8 @@ pub struct JointSamples {
 #[derive(Debug, Clone, PartialEq)]
 pub struct JointTrajectory {
     motions: Vec<CoordinateMotion>,
+    /// The model's couplers: each dependent coordinate follows its independent one.
+    couplers: Vec<CoordinateCoupler>,
     default_q: Vec<f64>,
     nv: usize,
     duration: f64,
@@ -181,6 +184,14 @@ impl JointTrajectory {
             let q_index = c
                 .q_index
                 .ok_or_else(|| MotionError::NotDrivable { name: name.clone() })?;
+            if let Some(k) = model.coupler_of(id) {
+                let coupler = &model.couplers()[k];
+                return Err(MotionError::Coupled {
+                    name,
+                    coupler: coupler.name.clone(),
+                    independent: model.coordinate(coupler.independent).name.clone(),
+                });
+            }
             out.push(CoordinateMotion {
                 coordinate: id,
                 v_index: c.v_index,
@@ -192,6 +203,7 @@ impl JointTrajectory {
         let duration = out.iter().map(|m| m.profile.duration()).fold(0.0, f64::max);
         Ok(JointTrajectory {
             motions: out,
+            couplers: model.couplers().to_vec(),
             default_q: model.default_configuration(),
             nv: model.nv(),
             duration,
@@ -208,7 +220,9 @@ impl JointTrajectory {
     }
 
     /// Writes the trajectory at `t` s into `q` (len nq), `v` and `a` (len nv): driven coordinates
-    /// take their profile's values, every other entry the model's default pose at rest.
+    /// take their profile's values, every other entry the model's default pose at rest, and each
+    /// coordinate that follows another through a coupler its position, velocity and acceleration
+    /// by the chain rule ([`Model::enforce_coupler_motion`]).
     pub fn evaluate(
         &self,
         t: f64,
@@ -245,6 +259,7 @@ impl JointTrajectory {
             v[m.v_index] = s.velocity;
             a[m.v_index] = s.acceleration;
         }
+        enforce_motion(&self.couplers, q, v, a);
     }
 
     /// `n ≥ 2` samples evenly spaced over `[0, duration]`.
