@@ -214,7 +214,8 @@ fn ik_with_markers_and_weights_solves_the_arm26_trial() {
 
 /// arm26 with `r_shoulder_elev = 0.3 r_elbow_flex + 0.1` (a `CoordinateCouplerConstraint` put
 /// into its empty `<ConstraintSet>`): `fk --set` of the elbow moves the shoulder, and setting the
-/// shoulder itself is an error naming the coupler; a trajectory of the elbow moves the shoulder.
+/// shoulder itself is an error naming the coupler; `model info` lists the coupler; a trajectory of
+/// the elbow moves the shoulder.
 #[test]
 fn fk_of_a_coupled_arm26_moves_the_shoulder_with_the_elbow() {
     let Some(path) = shared::shared_file("fixtures/opensim/arm26/arm26.osim") else {
@@ -266,6 +267,23 @@ fn fk_of_a_coupled_arm26_moves_the_shoulder_with_the_elbow() {
             "'r_shoulder_elev' follows 'r_elbow_flex' through coupler 'shoulder_follows_elbow'"
         ),
         "{stderr}"
+    );
+
+    // `model info` names the coupler.
+    let o = Command::new(env!("CARGO_BIN_EXE_borelli"))
+        .args(["model", "info", &model, "--format", "json"])
+        .output()
+        .expect("the borelli binary runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let info: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(
+        info["couplers"],
+        serde_json::json!([{
+            "name": "shoulder_follows_elbow",
+            "dependent": "r_shoulder_elev",
+            "independent": "r_elbow_flex",
+            "function": "linear",
+        }])
     );
 
     // A trajectory of the elbow moves the shoulder with it, speed and acceleration too.

@@ -4,7 +4,7 @@ use std::io::Write as _;
 
 use anyhow::Result;
 use borelli_core::kinematics::{mobility, MobilityFormula};
-use borelli_core::model::{Model, PathPointKind, PointKind};
+use borelli_core::model::{CoordinateFunction, Model, PathPointKind, PointKind};
 use borelli_io::model_file::write_model;
 use clap::{Args, Subcommand};
 use serde_json::{json, Value};
@@ -60,7 +60,8 @@ pub struct ExportArgs {
 }
 
 /// Bodies with mass and centre of mass, joints with their type and coordinates with ranges (degrees),
-/// points, muscles, nq and nv, and whether the model is planar.
+/// the coordinate couplers (which coordinate follows which), points, muscles, nq and nv, and
+/// whether the model is planar.
 #[derive(Debug, Args)]
 #[command(after_help = "Example:
   borelli model info notesbook-arm --subject female")]
@@ -359,7 +360,35 @@ fn info_report(model: &Model) -> Report {
         }));
     }
 
+    let mut couplers = Table::new(
+        "coordinate couplers",
+        &["name", "dependent", "follows", "function"],
+    );
+    let mut couplers_json = Vec::new();
+    for c in model.couplers() {
+        let (dependent, independent) = (
+            &model.coordinate(c.dependent).name,
+            &model.coordinate(c.independent).name,
+        );
+        let function = function_name(&c.function);
+        couplers.push(vec![
+            c.name.clone(),
+            dependent.clone(),
+            independent.clone(),
+            function.into(),
+        ]);
+        couplers_json.push(json!({
+            "name": c.name,
+            "dependent": dependent,
+            "independent": independent,
+            "function": function,
+        }));
+    }
+
     let mut tables = vec![summary, bodies, joints, coords];
+    if !model.couplers().is_empty() {
+        tables.push(couplers);
+    }
     if !model.points().is_empty() {
         tables.push(points);
     }
@@ -377,9 +406,23 @@ fn info_report(model: &Model) -> Report {
             "bodies": bodies_json,
             "joints": joints_json,
             "coordinates": coords_json,
+            "couplers": couplers_json,
             "points": points_json,
             "muscles": muscles_json,
         }),
         tables,
+    }
+}
+
+/// What a coupler's function is, as OpenSim names its classes.
+fn function_name(function: &CoordinateFunction) -> &'static str {
+    match function {
+        CoordinateFunction::Constant { .. } => "constant",
+        CoordinateFunction::Linear { .. } => "linear",
+        CoordinateFunction::Polynomial { .. } => "polynomial",
+        CoordinateFunction::LinearCombination { .. } => "linear combination",
+        CoordinateFunction::NaturalCubicSpline { .. } => "natural cubic spline",
+        CoordinateFunction::SimmSpline { .. } => "SIMM spline",
+        CoordinateFunction::Multiplier { .. } => "multiplier",
     }
 }
