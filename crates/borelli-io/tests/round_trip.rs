@@ -2,8 +2,8 @@
 
 use approx::assert_relative_eq;
 use borelli_core::model::{
-    BodySpec, CoordinateFunction, CoordinateSpec, CustomJoint, JointKind, JointSpec, Model,
-    ModelBuilder, MuscleCapacity, MuscleSpec, PointKind, PointSpec, TransformAxis,
+    BodySpec, CoordinateFunction, CoordinateSpec, CouplerSpec, CustomJoint, JointKind, JointSpec,
+    Model, ModelBuilder, MuscleCapacity, MuscleSpec, PointKind, PointSpec, TransformAxis,
 };
 use borelli_core::spatial::{rotation_about, Mat3, Transform, Vec3};
 use borelli_io::model_file::{read_model_str, write_model};
@@ -28,7 +28,8 @@ fn placed(x: f64, angles: [f64; 3]) -> Transform {
     }
 }
 
-/// A chain through every joint kind, with offsets, ranges, locks, points and a muscle.
+/// A chain through every joint kind, with offsets, ranges, locks, a coordinate coupler, points
+/// and a muscle.
 fn every_joint_kind() -> Model {
     let mut b = ModelBuilder::new("every \"joint\" kind");
     b.set_gravity(Vec3::new(0.0, -9.80665, 0.1));
@@ -183,6 +184,15 @@ fn every_joint_kind() -> Model {
         location: Vec3::new(0.05, -0.02, 0.0),
         kind: PointKind::MuscleAttachment,
     });
+    b.add_coupler(CouplerSpec {
+        name: "adduction_follows_flexion".into(),
+        dependent: "knee_adduction".into(),
+        independent: "knee_angle".into(),
+        function: CoordinateFunction::SimmSpline {
+            x: vec![deg(-120.0), deg(-60.0), 0.0, deg(10.0)],
+            y: vec![deg(3.0), deg(1.5), 0.0, deg(-0.5)],
+        },
+    });
     b.add_muscle(
         MuscleSpec::new(
             "rectus_femoris",
@@ -203,7 +213,7 @@ fn assert_transform_eq(a: &Transform, b: &Transform) {
 }
 
 #[test]
-fn written_model_reads_back_with_the_same_bodies_joints_coordinates_points_and_muscles() {
+fn written_model_reads_back_with_the_same_bodies_joints_coordinates_couplers_points_and_muscles() {
     let model = every_joint_kind();
     let text = write_model(&model);
     let again = read_model_str(&text, "written.toml").unwrap_or_else(|e| panic!("{e}\n{text}"));
@@ -238,6 +248,7 @@ fn written_model_reads_back_with_the_same_bodies_joints_coordinates_points_and_m
         assert_relative_eq!(a.default_value, b.default_value, max_relative = 1e-12);
     }
 
+    assert_eq!(again.couplers(), model.couplers());
     assert_eq!(again.points(), model.points());
     assert_eq!(again.muscles(), model.muscles());
 }

@@ -5,10 +5,10 @@ use std::ops::Range;
 use std::path::Path;
 
 use borelli_core::model::{
-    BodySpec, CoordinateFunction, CoordinateKind, CoordinateSpec, CustomJoint, JointKind,
-    JointSpec, LocationFunction, Model, ModelBuilder, ModelError, MovingLocation, MuscleCapacity,
-    MuscleSpec, PathPointKind, PathPointSpec, PathWrapSpec, PointKind, PointSpec, Quadrant,
-    TransformAxis, WrapMethod, WrapObjectSpec, WrapShape,
+    BodySpec, CoordinateFunction, CoordinateKind, CoordinateSpec, CouplerSpec, CustomJoint,
+    JointKind, JointSpec, LocationFunction, Model, ModelBuilder, ModelError, MovingLocation,
+    MuscleCapacity, MuscleSpec, PathPointKind, PathPointSpec, PathWrapSpec, PointKind, PointSpec,
+    Quadrant, TransformAxis, WrapMethod, WrapObjectSpec, WrapShape,
 };
 use borelli_core::spatial::{rotation_about, Mat3, Transform, Vec3};
 use serde::Deserialize;
@@ -168,6 +168,7 @@ impl Places {
             ModelError::BadJoint { joint, .. } => self.nth("joint", joint, 0),
             ModelError::BadRange { coordinate, .. } => self.nth("coordinate", coordinate, 0),
             ModelError::ShortPath { muscle, .. } => self.nth("muscle", muscle, 0),
+            ModelError::BadCoupler { coupler, .. } => self.nth("coordinate coupler", coupler, 0),
             _ => None,
         }
     }
@@ -214,6 +215,16 @@ impl Reader<'_> {
         for joint in &file.joints {
             let spec = self.joint_spec(joint, &mut places)?;
             builder.add_joint(spec);
+        }
+        for coupler in &file.couplers {
+            let c = coupler.get_ref();
+            places.add("coordinate coupler", &c.name, coupler.span());
+            builder.add_coupler(CouplerSpec {
+                name: c.name.clone(),
+                dependent: c.dependent.clone(),
+                independent: c.independent.clone(),
+                function: c.function.clone(),
+            });
         }
         for point in &file.points {
             let p = point.get_ref();
@@ -682,6 +693,8 @@ struct Outline {
     points: Vec<Spanned<EntryOutline>>,
     #[serde(default)]
     muscles: Vec<Spanned<EntryOutline>>,
+    #[serde(default)]
+    couplers: Vec<Spanned<EntryOutline>>,
 }
 
 #[derive(Deserialize)]
@@ -792,6 +805,7 @@ fn enclosing_item(text: &str, offset: usize) -> Option<(String, bool)> {
         ("joint", &outline.joints),
         ("point", &outline.points),
         ("muscle", &outline.muscles),
+        ("coordinate coupler", &outline.couplers),
     ]
     .into_iter()
     .find_map(|(kind, entries)| {
@@ -874,5 +888,57 @@ coordinate = "elbow"
         .to_string();
         assert!(unknown.starts_with("h.toml:28:1:"), "{unknown}");
         assert!(unknown.contains("'knee' does not exist"), "{unknown}");
+    }
+
+    /// Two hinges, the second following the first.
+    const COUPLED: &str = r#"
+name = "coupled"
+[[bodies]]
+name = "a"
+mass = 1.0
+inertia = [0.1, 0.1, 0.1]
+[[bodies]]
+name = "b"
+mass = 1.0
+inertia = [0.1, 0.1, 0.1]
+[[joints]]
+name = "first"
+type = "revolute"
+parent = "ground"
+child = "a"
+axis = [0.0, 0.0, 1.0]
+[[joints]]
+name = "second"
+type = "revolute"
+parent = "a"
+child = "b"
+axis = [0.0, 0.0, 1.0]
+[[couplers]]
+name = "second_follows_first"
+dependent = "second"
+independent = "first"
+function = { type = "linear", slope = 0.5, intercept = 0.1 }
+"#;
+
+    #[test]
+    fn a_coupler_makes_a_coordinate_follow_another_and_its_errors_are_placed_at_it() {
+        let model = read_model_str(COUPLED, "c.toml").unwrap();
+        assert_eq!(model.couplers().len(), 1);
+        let mut q = vec![0.4, 0.0];
+        model.enforce_couplers(&mut q);
+        assert!((q[1] - 0.3).abs() < 1e-15, "{q:?}");
+        // A coupler naming a coordinate the model lacks is placed at its table (line 23).
+        let unknown = read_model_str(
+            &COUPLED.replace("independent = \"first\"", "independent = \"third\""),
+            "c.toml",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(unknown.starts_with("c.toml:23:1:"), "{unknown}");
+        assert!(unknown.contains("'third' does not exist"), "{unknown}");
+        let field = read_model_str(&format!("{COUPLED}follows = \"first\"\n"), "c.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(field.contains("follows"), "{field}");
     }
 }

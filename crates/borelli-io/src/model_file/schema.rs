@@ -36,6 +36,24 @@ pub struct ModelFile {
     /// Wrap surfaces fixed on bodies, which muscle paths may wrap over.
     #[serde(default)]
     pub wrap_surfaces: Vec<Spanned<WrapSurfaceEntry>>,
+    /// Coordinates that follow other coordinates.
+    #[serde(default)]
+    pub couplers: Vec<Spanned<CouplerEntry>>,
+}
+
+/// One `[[couplers]]` entry: `dependent = function(independent)`, OpenSim's
+/// `CoordinateCouplerConstraint` (SI to SI, as custom-joint functions).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CouplerEntry {
+    /// Unique name among couplers.
+    pub name: String,
+    /// The coordinate that follows.
+    pub dependent: String,
+    /// The coordinate it follows.
+    pub independent: String,
+    /// The function, rad or m in and out.
+    pub function: CoordinateFunction,
 }
 
 /// One `[[bodies]]` entry.

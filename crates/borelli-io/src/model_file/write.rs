@@ -9,8 +9,8 @@ use borelli_core::model::{
 use borelli_core::spatial::{Mat3, Transform, Vec3};
 
 /// Writes `model` as a Borelli model file (TOML): bodies in tree order (ground left out, as every
-/// model has it), joints with their coordinates, points, muscles (their conditional and moving
-/// path points and their wraps) and wrap surfaces. Rotational ranges, defaults and frame
+/// model has it), joints with their coordinates, coordinate couplers, points, muscles (their
+/// conditional and moving path points and their wraps) and wrap surfaces. Rotational ranges, defaults and frame
 /// orientations are written in degrees, everything else in SI, so the text reads back with
 /// [`super::read_model_str`] into the same model (up to rounding of the degree values to 13
 /// significant digits).
@@ -83,6 +83,21 @@ fn write_all(model: &Model, out: &mut String) -> std::fmt::Result {
         for c in coordinates {
             write_coordinate(out, c)?;
         }
+    }
+    for c in model.couplers() {
+        writeln!(out, "\n[[couplers]]")?;
+        writeln!(out, "name = {}", string(&c.name))?;
+        writeln!(
+            out,
+            "dependent = {}",
+            string(&model.coordinate(c.dependent).name)
+        )?;
+        writeln!(
+            out,
+            "independent = {}",
+            string(&model.coordinate(c.independent).name)
+        )?;
+        writeln!(out, "function = {}", function(&c.function))?;
     }
     for point in model.points() {
         writeln!(out, "\n[[points]]")?;
