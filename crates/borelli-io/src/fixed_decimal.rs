@@ -10,7 +10,7 @@
 use std::fmt::Write;
 
 /// `10^d` for `d ≤ 17`.
-const POWERS_OF_TEN: [u64; 18] = [
+pub(crate) const POWERS_OF_TEN: [u64; 18] = [
     1,
     10,
     100,

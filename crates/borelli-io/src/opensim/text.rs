@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use super::error::OpenSimFileError;
+use crate::fixed_decimal::POWERS_OF_TEN;
 use crate::model_file::Location;
 
 /// The text of the file at `path` and the name errors give it (the path as given).
@@ -175,7 +176,7 @@ fn digits(bytes: &[u8], mut at: usize, mut mantissa: u64) -> (u64, usize) {
         value = (value.wrapping_mul(1 + (100 << 16)) >> 16) & 0x0000_ffff_0000_ffff;
         value = value.wrapping_mul(1 + (10_000 << 32)) >> 32;
         mantissa = mantissa
-            .wrapping_mul(EXACT_POWERS_OF_TEN_U64[run])
+            .wrapping_mul(POWERS_OF_TEN[run])
             .wrapping_add(value);
         at += run;
         if run < 8 {
@@ -192,19 +193,6 @@ fn digits(bytes: &[u8], mut at: usize, mut mantissa: u64) -> (u64, usize) {
     }
     (mantissa, at)
 }
-
-/// 10⁰ to 10⁸ as integers.
-const EXACT_POWERS_OF_TEN_U64: [u64; 9] = [
-    1,
-    10,
-    100,
-    1_000,
-    10_000,
-    100_000,
-    1_000_000,
-    10_000_000,
-    100_000_000,
-];
 
 impl<'a> Iterator for Numbers<'a> {
     type Item = Result<f64, &'a str>;
