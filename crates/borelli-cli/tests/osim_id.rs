@@ -92,3 +92,53 @@ fn id_trial_needs_an_osim_model_and_refuses_state_flags() {
     let o = borelli(&["id", "--coordinates", motion, "--set", "elbow_flexion=30"]);
     assert_eq!(o.status.code(), Some(2), "clap rejects the combination");
 }
+
+/// A setup that keeps the muscles (its `forces_to_exclude` names none of them) gets a note that
+/// Borelli applies no muscle force, though the muscles are left unread; the fixture's setup,
+/// which excludes them, gets none.
+#[test]
+fn a_setup_that_keeps_the_muscles_is_told_they_are_not_applied() {
+    let (Some(setup), Some(motion)) = (
+        gait("subject01_Setup_InverseDynamics.xml"),
+        gait("OutputReference/subject01_walk1_ik.mot"),
+    ) else {
+        return;
+    };
+    let folder = setup.parent().unwrap();
+    let text = std::fs::read_to_string(&setup).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let absolute = |name: &str| folder.join(name).display().to_string();
+    let kept = text
+        .replace(
+            "<forces_to_exclude> Muscles </forces_to_exclude>",
+            "<forces_to_exclude />",
+        )
+        .replace(
+            " subject01_simbody.osim ",
+            &absolute("subject01_simbody.osim"),
+        )
+        .replace(
+            " subject01_walk1_grf.xml ",
+            &absolute("subject01_walk1_grf.xml"),
+        );
+    assert!(kept.contains("<forces_to_exclude />"));
+    let kept_setup = dir.path().join("setup.xml");
+    std::fs::write(&kept_setup, kept).unwrap();
+    let run = |setup: &std::path::Path| {
+        let output = dir.path().join("id.sto");
+        let o = borelli(&[
+            "id",
+            "--setup",
+            setup.to_str().unwrap(),
+            "--coordinates",
+            motion.to_str().unwrap(),
+            "--output",
+            output.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stderr).unwrap()
+    };
+    let note = "the setup keeps the muscles";
+    assert!(run(&kept_setup).contains(note));
+    assert!(!run(&setup).contains(note));
+}

@@ -241,7 +241,7 @@ fn gait2354_read_without_its_muscles_is_the_same_skeleton() {
     }
 }
 
-/// Leaving the muscles out leaves the other forces reported.
+/// Leaving the muscles out leaves the other forces reported, and the muscles named.
 #[test]
 fn a_model_read_without_its_muscles_still_reports_its_other_forces() {
     let text = r#"<OpenSimDocument Version="40000"><Model name="m">
@@ -259,6 +259,7 @@ fn a_model_read_without_its_muscles_still_reports_its_other_forces() {
 </Model></OpenSimDocument>"#;
     let osim = read_osim_str_parts(text, "m.osim", OsimParts::SKELETON).unwrap();
     assert!(osim.muscles.is_empty());
+    assert_eq!(osim.unread_muscles, ["broken"]);
     assert_eq!(osim.warnings.len(), 1, "{:?}", osim.warnings);
     assert!(
         osim.warnings[0].component.contains("limit"),

@@ -38,6 +38,8 @@ pub struct OsimModel {
     pub coordinates: Vec<OsimCoordinate>,
     /// The Hill-type parameters of every muscle of the model, in the model's muscle order.
     pub muscles: Vec<OsimMuscle>,
+    /// The names of the file's muscles left unread ([`OsimParts::SKELETON`]), in file order.
+    pub unread_muscles: Vec<String>,
     /// Everything in the file that the model does not represent, or represents differently from
     /// OpenSim, one warning per element.
     pub warnings: Vec<OsimWarning>,
@@ -236,7 +238,7 @@ pub fn read_osim_str_parts(
         point_names.insert(point.name.clone());
         builder.add_point(point);
     }
-    let muscles = read_force_set(
+    let (muscles, unread_muscles) = read_force_set(
         &mut reader,
         model_node,
         &mut builder,
@@ -278,6 +280,7 @@ pub fn read_osim_str_parts(
                 model,
                 coordinates,
                 muscles,
+                unread_muscles,
                 warnings: reader.warnings,
             })
         }

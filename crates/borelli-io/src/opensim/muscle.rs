@@ -61,8 +61,8 @@ pub struct OsimMuscle {
 }
 
 /// Reads the `ForceSet`: every `*Muscle` becomes a model muscle through the points of its path
-/// that the core represents, and an [`OsimMuscle`] (unless `parts` leaves the muscles out);
-/// every other force is a warning.
+/// that the core represents, and an [`OsimMuscle`] (unless `parts` leaves the muscles out: then
+/// only its name is returned, second); every other force is a warning.
 ///
 /// Path points: each becomes a muscle attachment point at its `location` in its
 /// `socket_parent_frame`, named as in the file (or `muscle/point` when that name is taken). A
@@ -81,11 +81,12 @@ pub(super) fn read_force_set(
     builder: &mut ModelBuilder,
     point_names: &mut HashSet<String>,
     parts: OsimParts,
-) -> Result<Vec<OsimMuscle>, OpenSimFileError> {
-    let mut muscles = Vec::new();
+) -> Result<(Vec<OsimMuscle>, Vec<String>), OpenSimFileError> {
+    let (mut muscles, mut unread) = (Vec::new(), Vec::new());
     for force in objects(model, "ForceSet") {
         let tag = force.tag_name();
         if tag.ends_with("Muscle") && !parts.muscles {
+            unread.push(force.attribute("name").unwrap_or(tag).to_string());
             continue;
         }
         if !tag.ends_with("Muscle") {
@@ -133,7 +134,7 @@ pub(super) fn read_force_set(
         );
         muscles.push(muscle);
     }
-    Ok(muscles)
+    Ok((muscles, unread))
 }
 
 fn muscle(reader: &mut Reader, node: Node, name: String) -> Result<OsimMuscle, OpenSimFileError> {
