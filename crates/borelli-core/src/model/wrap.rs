@@ -35,6 +35,38 @@ pub enum Quadrant {
     Negative(usize),
 }
 
+impl Quadrant {
+    /// The quadrant named `all`, `x`, `y`, `z` (optionally `+x` …) or `-x`, `-y`, `-z`, as OpenSim
+    /// writes it (lower case); `None` for any other text.
+    ///
+    /// ```
+    /// use borelli_core::model::Quadrant;
+    /// assert_eq!(Quadrant::from_name("-y"), Some(Quadrant::Negative(1)));
+    /// assert_eq!(Quadrant::from_name("all"), Some(Quadrant::All));
+    /// assert_eq!(Quadrant::from_name("-all"), None);
+    /// ```
+    pub fn from_name(text: &str) -> Option<Quadrant> {
+        if text == "all" {
+            return Some(Quadrant::All);
+        }
+        let (negative, axis) = match text.strip_prefix('-') {
+            Some(rest) => (true, rest),
+            None => (false, text.strip_prefix('+').unwrap_or(text)),
+        };
+        let axis = match axis {
+            "x" => 0,
+            "y" => 1,
+            "z" => 2,
+            _ => return None,
+        };
+        Some(if negative {
+            Quadrant::Negative(axis)
+        } else {
+            Quadrant::Positive(axis)
+        })
+    }
+}
+
 /// A wrap surface fixed on a body.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WrapObject {

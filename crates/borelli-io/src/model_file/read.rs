@@ -246,7 +246,7 @@ impl Reader<'_> {
             let item = || format!("wrap surface '{}'", w.name);
             let quadrant = match w.quadrant.as_deref() {
                 None => Quadrant::All,
-                Some(q) => parse_quadrant(q).ok_or_else(|| {
+                Some(q) => Quadrant::from_name(q).ok_or_else(|| {
                     self.invalid(
                         &surface.span(),
                         item(),
@@ -635,26 +635,6 @@ fn fixed_point<'p>(
         )),
         None => Err(format!("'{point}' is not a point of its path")),
     }
-}
-
-/// A wrap surface's quadrant as the file writes it.
-fn parse_quadrant(text: &str) -> Option<Quadrant> {
-    let (negative, axis) = match text.strip_prefix('-') {
-        Some(rest) => (true, rest),
-        None => (false, text.strip_prefix('+').unwrap_or(text)),
-    };
-    let axis = match axis {
-        "all" if !negative => return Some(Quadrant::All),
-        "x" => 0,
-        "y" => 1,
-        "z" => 2,
-        _ => return None,
-    };
-    Some(if negative {
-        Quadrant::Negative(axis)
-    } else {
-        Quadrant::Positive(axis)
-    })
 }
 
 /// A joint-frame placement from a location (m) and body-fixed X-Y-Z angles (degrees).

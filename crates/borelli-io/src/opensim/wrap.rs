@@ -98,27 +98,9 @@ pub(super) fn read_wrap_objects(
     Ok(out)
 }
 
-/// OpenSim's quadrant names (`WrapObject::setupQuadrant`), case as the files write them.
+/// OpenSim's quadrant names (`WrapObject::setupQuadrant`), in any case as the files write them.
 fn parse_quadrant(text: &str) -> Option<Quadrant> {
-    let lower = text.to_ascii_lowercase();
-    if lower == "all" {
-        return Some(Quadrant::All);
-    }
-    let (negative, axis) = match lower.strip_prefix('-') {
-        Some(rest) => (true, rest),
-        None => (false, lower.strip_prefix('+').unwrap_or(&lower)),
-    };
-    let axis = match axis {
-        "x" => 0,
-        "y" => 1,
-        "z" => 2,
-        _ => return None,
-    };
-    Some(if negative {
-        Quadrant::Negative(axis)
-    } else {
-        Quadrant::Positive(axis)
-    })
+    Quadrant::from_name(&text.to_ascii_lowercase())
 }
 
 #[cfg(test)]
@@ -132,5 +114,6 @@ mod tests {
         assert_eq!(parse_quadrant("+y"), Some(Quadrant::Positive(1)));
         assert_eq!(parse_quadrant("-z"), Some(Quadrant::Negative(2)));
         assert_eq!(parse_quadrant("-w"), None);
+        assert_eq!(parse_quadrant("-Z"), Some(Quadrant::Negative(2)));
     }
 }
