@@ -272,7 +272,7 @@ impl<'a> Builder<'a> {
                     };
                     self.element(before, name_len, false)?;
                     if skipped {
-                        let after = end_of_content(self.text, self.position(), name)?;
+                        let after = end_of_content(self.text, before, self.position(), name)?;
                         self.restart_at(after);
                         self.close(after, name)?;
                     }
@@ -301,14 +301,12 @@ impl<'a> Builder<'a> {
             }
         }
         if let Some(&innermost) = self.open.last() {
-            let name = match self.document.nodes[innermost as usize].kind {
+            let node = &self.document.nodes[innermost as usize];
+            let name = match node.kind {
                 Kind::Element { name, .. } => name,
                 Kind::Text(_) => "",
             };
-            return Err(Self::error(
-                self.text.len(),
-                format!("the document ends before <{name}> is closed"),
-            ));
+            return Err(unclosed(self.text, node.offset, name));
         }
         if self.document.nodes.is_empty() {
             return Err(Self::error(
@@ -445,7 +443,18 @@ impl<'a> Builder<'a> {
     }
 }
 
-/// The byte after the end tag of the element `<name>` whose content begins at byte `from`.
+/// The error of an element `<name>` that begins at byte `start` and is never closed, placed at
+/// the end of the document and naming the line the element opens on.
+fn unclosed(text: &str, start: usize, name: &str) -> XmlError {
+    let line = 1 + memchr::memchr_iter(b'\n', &text.as_bytes()[..start]).count();
+    XmlError {
+        offset: text.len(),
+        message: format!("the document ends before <{name}>, opened on line {line}, is closed"),
+    }
+}
+
+/// The byte after the end tag of the element `<name>` that begins at byte `start` and whose
+/// content begins at byte `from`.
 ///
 /// Markup is found by its `<`, which neither text nor attribute values may hold (XML 1.0 §2.4,
 /// §3.1), and told apart by what follows: comments, CDATA sections and processing instructions
@@ -453,16 +462,10 @@ impl<'a> Builder<'a> {
 /// start tag of the same name (its attribute values passed over whole, for they may hold `>`)
 /// opens a nested element of that name, unless empty (`/>`); an end tag of that name closes one;
 /// other tags are passed over to the next `<`.
-fn end_of_content(text: &str, from: usize, name: &str) -> Result<usize, XmlError> {
+fn end_of_content(text: &str, start: usize, from: usize, name: &str) -> Result<usize, XmlError> {
     let bytes = text.as_bytes();
+    let unclosed = || unclosed(text, start, name);
     let name = name.as_bytes();
-    let unclosed = || XmlError {
-        offset: text.len(),
-        message: format!(
-            "the document ends before <{}> is closed",
-            String::from_utf8_lossy(name)
-        ),
-    };
     // The byte after the first `needle` from byte `at`.
     let find = |needle: &[u8], at: usize| {
         let mut from = at;
@@ -583,7 +586,7 @@ mod tests {
         assert_eq!(e.offset, 9, "{e:?}");
         let e = error_of("<a><b>");
         assert_eq!(e.offset, 6);
-        assert!(e.message.contains("<b>"), "{e:?}");
+        assert!(e.message.contains("<b>, opened on line 1"), "{e:?}");
         let e = error_of("<a x=\"1\" x=\"2\"/>");
         assert_eq!(e.offset, 9, "{e:?}");
         assert!(e.message.contains("already defined"), "{e:?}");
@@ -660,6 +663,11 @@ mod tests {
         );
         // The root itself is never skipped; an unclosed skipped element is an error.
         assert!(Document::parse_skipping("<a><a></a>", skip).is_err());
+        let e = Document::parse_skipping("<r>\n<a><!-- </a> -->", skip)
+            .err()
+            .unwrap();
+        assert!(e.message.contains("<a>, opened on line 2"), "{e:?}");
+        assert_eq!(e.offset, 20);
         assert!(Document::parse_skipping("<r><a><!-- </a></r>", skip).is_err());
         assert!(Document::parse_skipping("<r><a x=\"></a></r>", skip).is_err());
     }
