@@ -64,7 +64,7 @@ def run_borelli(binary, setup, coordinates, output):
         check=True, capture_output=True, text=True)
     wall = time.perf_counter() - t0
     report = json.loads(done.stdout)
-    return wall, report["run_ms_per_frame"], report["ms_per_frame"], report["frames"]
+    return wall, report["run_ms_per_frame"], report["ms_per_frame"], report["frame_count"]
 
 
 class OpenSimRun:

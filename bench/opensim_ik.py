@@ -77,7 +77,7 @@ def time_borelli(binary, folder, out, repeats):
         )
         total = time.perf_counter() - started
         report = json.loads(done.stdout)
-        frames = report["frames"]
+        frames = report["frame_count"]
         best_total = min(best_total, total)
         best_run = min(best_run, report["run_ms_per_frame"])
         best_solve = min(best_solve, report["ms_per_frame"])

@@ -46,6 +46,21 @@ fn parse_number(s: &str) -> Result<f64, String> {
     }
 }
 
+/// Named values as the user gives them (degrees for angles, metres for lengths) in the model's
+/// units (rad or m), by each coordinate's kind; a name the model lacks passes unchanged, for the
+/// library to refuse with the list of names.
+pub fn to_model_units(model: &Model, values: &[(String, f64)]) -> Vec<(String, f64)> {
+    values
+        .iter()
+        .map(|(name, v)| {
+            let value = model
+                .coordinate_id(name)
+                .map_or(*v, |id| from_user(model.coordinate(id), *v));
+            (name.clone(), value)
+        })
+        .collect()
+}
+
 /// The coordinate of `model` named `name`, or an error naming it and listing the valid names.
 pub fn find(model: &Model, name: &str) -> Result<CoordinateId> {
     match model.coordinate_id(name) {

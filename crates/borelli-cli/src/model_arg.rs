@@ -6,49 +6,12 @@ use std::path::Path;
 use anyhow::{bail, Result};
 use borelli_core::anatomy::Sex;
 use borelli_core::model::{Model, PointId, PointKind};
-use borelli_core::models::notesbook_arm::{
-    muscle_parameters, notesbook_arm, notesbook_elbow, NotesbookSubject,
-};
-use borelli_core::models::two_link::{two_link, TwoLinkParameters};
-use borelli_core::models::whole_body::whole_body;
+use borelli_core::models::notesbook_arm::{muscle_parameters, NotesbookSubject};
+use borelli_core::models::registry::{BuiltInError, BuiltInSubject, BUILT_IN_MODELS};
 use borelli_core::muscle::MuscleTendonParameters;
-use borelli_io::model_file::read_model_file;
-use borelli_io::opensim::read_osim_file;
-use borelli_io::urdf::{read_urdf_file, UrdfOptions};
+use borelli_io::opensim::{read_osim_file, OsimParts};
+use borelli_io::{load_model, LoadError, LoadedModel, ModelOption, ModelOptions};
 use clap::{Args, ValueEnum};
-
-/// Built-in models: name, whether it has male and female variants, description.
-pub const BUILT_IN: &[(&str, bool, &str)] = &[
-    (
-        "notesbook-arm",
-        true,
-        "NotesBook §4.2 planar 3R arm: shoulder, elbow, wrist; biceps and triceps",
-    ),
-    (
-        "notesbook-elbow",
-        true,
-        "NotesBook §5.2 1-dof elbow: the arm with shoulder and wrist locked at 0°",
-    ),
-    (
-        "two-link-arm",
-        false,
-        "NotesBook §6.1 planar 2R arm: upper arm and forearm-with-hand (male)",
-    ),
-    (
-        "two-link-leg",
-        true,
-        "NotesBook §6.1 planar 2R leg: thigh and shank-with-foot, scaled from de Leva (1996) to --height and --mass",
-    ),
-    (
-        "whole-body",
-        true,
-        "3D whole body, 15 segments, 36 dof, scaled from de Leva (1996) to --height and --mass",
-    ),
-];
-
-/// de Leva's (1996) sample means, the whole-body model's subject when none is given: stature
-/// 1.741 m and mass 73.0 kg (male), 1.735 m and 61.9 kg (female).
-const DE_LEVA_SUBJECT: [(f64, f64); 2] = [(1.741, 73.0), (1.735, 61.9)];
 
 /// Which model a command works on.
 #[derive(Debug, Clone, Args)]
@@ -108,74 +71,74 @@ impl ModelArgs {
             .then(|| self.subject.unwrap_or(Subject::Male).notesbook())
     }
 
-    /// Builds the model the arguments name.
+    /// How the library loads the model: the subject of a built-in model, a free-flyer root.
+    pub fn options(&self) -> ModelOptions {
+        ModelOptions {
+            subject: BuiltInSubject {
+                sex: self.subject.map(Subject::anatomy),
+                height: self.height,
+                mass: self.mass,
+            },
+            freeflyer: self.freeflyer,
+            ..ModelOptions::default()
+        }
+    }
+
+    /// Loads the model the arguments name, its warnings on stderr.
     pub fn load(&self) -> Result<Model> {
-        let name = self.model.as_str();
-        let subject = self.subject.unwrap_or(Subject::Male).notesbook();
-        let has_subjects = BUILT_IN
-            .iter()
-            .find(|(n, _, _)| *n == name)
-            .map(|&(_, s, _)| s);
-        if has_subjects == Some(false) && self.subject == Some(Subject::Female) {
-            bail!("model '{name}' has only a male subject; --subject does not apply");
-        }
-        let scaled = matches!(name, "whole-body" | "two-link-leg");
-        if !scaled && (self.height.is_some() || self.mass.is_some()) {
-            bail!(
-                "--height and --mass scale the whole-body and two-link-leg models only; model '{name}' has fixed segments"
-            );
-        }
-        let urdf = is_urdf(name);
-        if self.freeflyer && !urdf {
-            bail!("--freeflyer applies to URDF files (.urdf) only, not to model '{name}'");
-        }
-        let sex = self.subject.unwrap_or(Subject::Male);
-        let (height, mass) = DE_LEVA_SUBJECT[sex as usize];
-        let (height, mass) = (self.height.unwrap_or(height), self.mass.unwrap_or(mass));
-        Ok(match name {
-            "notesbook-arm" => notesbook_arm(subject),
-            "notesbook-elbow" => notesbook_elbow(subject),
-            "two-link-arm" => two_link(&TwoLinkParameters::notesbook_male_arm())?,
-            "two-link-leg" => two_link(&TwoLinkParameters::leg(sex.anatomy(), height, mass)?)?,
-            "whole-body" => whole_body(sex.anatomy(), height, mass)?,
-            _ if urdf => {
-                if self.subject.is_some() {
-                    bail!("--subject applies to built-in models only, not to the file {name}");
-                }
-                let options = UrdfOptions {
-                    floating_base: self.freeflyer,
-                };
-                let read = read_urdf_file(name, &options)?;
-                for warning in &read.warnings {
-                    eprintln!("warning: {warning}");
-                }
-                read.model
+        if has_extension(&self.model, "osim") && self.options() == ModelOptions::default() {
+            // The muscles' Hill-type parameters are kept for `hill_parameters`.
+            let read = read_osim_file(&self.model)?;
+            for warning in &read.warnings {
+                eprintln!("warning: {warning}");
             }
-            _ if has_extension(name, "osim") => {
-                if self.subject.is_some() {
-                    bail!("--subject applies to built-in models only, not to the file {name}");
-                }
-                let read = read_osim_file(name)?;
-                for warning in &read.warnings {
-                    eprintln!("warning: {warning}");
-                }
-                let muscles = read
-                    .muscles
-                    .iter()
-                    .map(|m| (m.name.clone(), m.parameters))
-                    .collect();
-                // A second load of the same ModelArgs reads the same file: keep the first.
-                let _ = self.osim_muscles.set(muscles);
-                read.model
-            }
-            _ if Path::new(name).exists() || name.ends_with(".toml") => {
-                if self.subject.is_some() {
-                    bail!("--subject applies to built-in models only, not to the file {name}");
-                }
-                read_model_file(name)?
-            }
-            _ => bail!("unknown model '{name}'\n{}", built_in_list()),
-        })
+            let muscles = read
+                .muscles
+                .iter()
+                .map(|m| (m.name.clone(), m.parameters))
+                .collect();
+            // A second load of the same ModelArgs reads the same file: keep the first.
+            let _ = self.osim_muscles.set(muscles);
+            return Ok(read.model);
+        }
+        let loaded = load_model(&self.model, &self.options()).map_err(|e| flag_error(e, self))?;
+        for warning in &loaded.warnings {
+            eprintln!("warning: {warning}");
+        }
+        Ok(loaded.model)
+    }
+}
+
+impl ModelArgs {
+    /// Loads the model with only `parts` of an `.osim` file, its warnings returned, not printed.
+    pub fn load_parts(&self, parts: OsimParts) -> Result<LoadedModel> {
+        let options = ModelOptions {
+            osim_parts: parts,
+            ..self.options()
+        };
+        load_model(&self.model, &options).map_err(|e| flag_error(e, self))
+    }
+}
+
+/// A library error about an option, told with the flag that gave it.
+fn flag_error(e: LoadError, args: &ModelArgs) -> anyhow::Error {
+    match &e {
+        LoadError::NotApplicable {
+            option: ModelOption::FreeFlyer,
+            ..
+        } => anyhow::anyhow!("--freeflyer: {e}"),
+        LoadError::NotApplicable {
+            option: ModelOption::Subject,
+            ..
+        } => anyhow::anyhow!("--subject, --height and --mass: {e}"),
+        LoadError::BuiltIn(BuiltInError::NoFemaleSubject { .. }) => {
+            anyhow::anyhow!("--subject female: {e}")
+        }
+        LoadError::BuiltIn(BuiltInError::NotScaled { .. }) => {
+            anyhow::anyhow!("--height and --mass: {e}")
+        }
+        LoadError::Unknown { .. } => anyhow::anyhow!("{e}\n{}", built_in_list()),
+        _ => anyhow::Error::new(e).context(format!("model {}", args.model)),
     }
 }
 
@@ -208,11 +171,6 @@ impl ModelArgs {
     }
 }
 
-/// Whether MODEL names a URDF file (by its extension, in any case).
-fn is_urdf(name: &str) -> bool {
-    has_extension(name, "urdf")
-}
-
 /// Whether the path `name` ends in `.extension`, in any case.
 fn has_extension(name: &str, extension: &str) -> bool {
     Path::new(name)
@@ -223,13 +181,13 @@ fn has_extension(name: &str, extension: &str) -> bool {
 /// The built-in models, one a line, for error messages and help.
 pub fn built_in_list() -> String {
     let mut s = String::from("built-in models:");
-    for (name, subjects, about) in BUILT_IN {
-        let subjects = match (*name, *subjects) {
-            ("whole-body" | "two-link-leg", _) => " (--sex male|female)",
-            (_, true) => " (--subject male|female)",
+    for m in &BUILT_IN_MODELS {
+        let subjects = match (m.scaled, m.has_female) {
+            (true, _) => " (--sex male|female, --height, --mass)",
+            (false, true) => " (--subject male|female)",
             _ => "",
         };
-        s.push_str(&format!("\n  {name:<16} {about}{subjects}"));
+        s.push_str(&format!("\n  {:<16} {}{subjects}", m.name, m.description));
     }
     s.push_str("\nor give the path of a model file (.toml), of a URDF file (.urdf, with --freeflyer for a floating base) or of an OpenSim model (.osim)");
     s

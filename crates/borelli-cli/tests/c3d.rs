@@ -68,7 +68,7 @@ fn ik_setup_with_the_walk_as_c3d_gives_the_motion_of_its_trc() {
     };
     let trc_run = run(&setup, &from_trc, &[]);
     let c3d_run = run(&c3d_setup, &from_c3d, &["--c3d-axes", "x:-90"]);
-    assert_eq!(c3d_run["frames"], 73);
+    assert_eq!(c3d_run["frame_count"], 73);
     assert_eq!(c3d_run["markers"], trc_run["markers"]);
     let (a, b) = (
         read_storage_file(&from_trc).unwrap(),

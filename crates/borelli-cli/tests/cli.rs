@@ -540,8 +540,9 @@ fn ik_of_the_notesbook_pose_gives_both_branches_with_admissibility() {
     assert!(violated.contains(&"elbow_flexion"), "{violated:?}");
 }
 
+/// An unreachable target exited 0 as if solved; it is reported in full and exits 1.
 #[test]
-fn ik_out_of_reach_is_a_result_not_a_failure() {
+fn ik_out_of_reach_is_reported_in_full_and_exits_1() {
     let o = borelli(&[
         "ik",
         "--target",
@@ -551,11 +552,29 @@ fn ik_out_of_reach_is_a_result_not_a_failure() {
         "--format",
         "json",
     ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let v = json(&o);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("no solution reaches the targets"));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["reachable"], false);
     assert!(v["unreachable_reason"].as_str().unwrap().contains("reach"));
     assert_eq!(v["solutions"].as_array().unwrap().len(), 0);
+    // Numerically, the nearest pose is reported with its errors in metres.
+    let o = borelli(&[
+        "ik",
+        "--target",
+        "hand_tip=2,0",
+        "--method",
+        "numerical",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let s = &v["solutions"][0];
+    assert_ne!(s["status"], "reached");
+    assert!(s["rms_error_m"].as_f64().unwrap() > 1.0);
+    let o = borelli(&["ik", "--target", "hand_tip=2,0", "--method", "numerical"]);
+    assert!(stdout(&o).contains("rms error (m)"), "{}", stdout(&o));
 }
 
 #[test]

@@ -143,7 +143,7 @@ fn ik_setup_of_the_gait2354_walk_writes_every_coordinate_and_the_marker_errors()
     // Not a terminal: no progress bar on stderr.
     assert!(!stderr.contains("frames,"), "{stderr}");
     let v: Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(v["frames"], 73);
+    assert_eq!(v["frame_count"], 73);
     assert!(v["rms_marker_error_m"].as_f64().unwrap() > 0.0);
     let table = borelli_io::opensim::read_storage_file(&motion).unwrap();
     let model =
@@ -205,7 +205,7 @@ fn ik_with_markers_and_weights_solves_the_arm26_trial() {
     let table = borelli_io::opensim::read_storage_file(&motion).unwrap();
     assert_eq!(table.labels(), ["r_shoulder_elev", "r_elbow_flex"]);
     assert_eq!(table.row_count(), 61);
-    assert!(dir.path().join("elbow_marker_errors.sto").exists());
+    assert!(dir.path().join("elbow_ik_marker_errors.sto").exists());
 
     let bad = run("R.ASIS=10");
     assert!(!bad.status.success());

@@ -43,7 +43,7 @@ fn id_setup_and_id_flags_write_the_same_opensim_sto() {
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let v: Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(v["frames"], 73);
+    assert_eq!(v["frame_count"], 73);
     assert!(
         v["peaks"]["ankle_angle_r_moment"]["max_abs"]
             .as_f64()
@@ -81,14 +81,18 @@ fn id_setup_and_id_flags_write_the_same_opensim_sto() {
 }
 
 #[test]
-fn id_trial_needs_an_osim_model_and_refuses_state_flags() {
+fn id_trial_refuses_a_motion_of_another_model_and_state_flags() {
     let Some(motion) = gait("OutputReference/subject01_walk1_ik.mot") else {
         return;
     };
     let motion = motion.to_str().unwrap();
     let o = borelli(&["id", "notesbook-elbow", "--coordinates", motion]);
     assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains(".osim"));
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains("no column names a coordinate") && stderr.contains("elbow_flexion"),
+        "{stderr}"
+    );
     let o = borelli(&["id", "--coordinates", motion, "--set", "elbow_flexion=30"]);
     assert_eq!(o.status.code(), Some(2), "clap rejects the combination");
 }

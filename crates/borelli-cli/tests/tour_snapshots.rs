@@ -57,7 +57,7 @@ fn redact(text: &str, tmp: &Path, shared: Option<&Path>) -> String {
 }
 
 /// JSON keys whose values are timings.
-const TIMING_KEYS: [&str; 2] = ["ms_per_frame", "run_ms_per_frame"];
+const TIMING_KEYS: [&str; 3] = ["ms_per_frame", "run_ms_per_frame", "solve_time_s"];
 
 /// `value` with every float rounded to 10 significant digits and timings redacted.
 fn normalise(value: &mut Value) {

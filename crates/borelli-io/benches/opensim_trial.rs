@@ -1,14 +1,15 @@
 //! The parts of an OpenSim inverse-dynamics run, µs per call: reading a force-plate table
 //! (1500 rows × 19 columns of 8-decimal numbers, as the gait2354 walk's `_grf.mot`, made here so
 //! that the bench runs anywhere) and, when the fixtures are beside the checkout, the gait2354
-//! model read without its muscles from memory, the whole `IdSetupTrial::read` of the walk's ID
+//! model read without its muscles from memory, the whole `InverseDynamicsTool::from_setup_file` of the walk's ID
 //! setup (files read, coordinates filtered and splined, force plates splined) and the solve of
 //! its 73 frames. `bench/opensim_id.py` times the whole command against OpenSim.
 
 use std::path::{Path, PathBuf};
 
 use borelli_io::c3d::C3dSettings;
-use borelli_io::opensim::{read_osim_str_parts, read_storage_str, IdSetupTrial, OsimParts};
+use borelli_io::opensim::{read_osim_str_parts, read_storage_str, OsimParts};
+use borelli_io::tools::InverseDynamicsTool;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 
 /// A `.mot` of `rows` rows: time and 18 columns of loads in the magnitudes a force plate records.
@@ -67,12 +68,13 @@ fn bench_readers(c: &mut Criterion) {
     let setup = gait.join("subject01_Setup_InverseDynamics.xml");
     let coordinates = gait.join("OutputReference/subject01_walk1_ik.mot");
     let settings = C3dSettings::default();
-    c.bench_function("IdSetupTrial::read/gait2354_walk", |b| {
-        b.iter(|| IdSetupTrial::read(&setup, Some(&coordinates), &settings).unwrap())
+    c.bench_function("InverseDynamicsTool::from_setup_file/gait2354_walk", |b| {
+        b.iter(|| {
+            InverseDynamicsTool::from_setup_file(&setup, Some(&coordinates), &settings).unwrap()
+        })
     });
-    let trial = IdSetupTrial::read(&setup, Some(&coordinates), &settings)
-        .unwrap()
-        .trial;
+    let tool = InverseDynamicsTool::from_setup_file(&setup, Some(&coordinates), &settings).unwrap();
+    let trial = tool.trial();
     let mut workspace = trial.workspace();
     c.bench_function("IdTrial::solve_frame/gait2354_walk_73_frames", |b| {
         b.iter(|| {

@@ -2,8 +2,16 @@
 //! defines only its errors; it produces and consumes `borelli_core` types.
 
 pub mod c3d;
+mod files;
 mod fixed_decimal;
 pub mod model_file;
+mod model_source;
 pub mod opensim;
+pub mod tools;
 pub mod urdf;
 mod xml_tree;
+
+pub use files::{write_atomic, WriteError, WrittenFile};
+pub use model_source::{
+    load_model, LoadError, LoadedModel, ModelFormat, ModelOption, ModelOptions, ModelWarning,
+};

@@ -13,6 +13,7 @@ use borelli_io::opensim::{
     marker_tasks_for_all, read_osim_str, read_trc_file, solve_ik_trial, IkTrialTasks,
     OpenSimFileError, OsimModel,
 };
+use borelli_io::LoadedModel;
 
 mod shared;
 
@@ -128,11 +129,12 @@ fn ik_of_the_elbow_flexion_trial_keeps_the_coupler_in_every_frame() {
     let markers = read_trc_file(&trc).unwrap();
     let free = read_osim_str(&text, "arm26.osim").unwrap();
     let solve = |model: &OsimModel| {
+        let model = LoadedModel::from(model.clone());
         let tasks = IkTrialTasks {
-            markers: marker_tasks_for_all(model, &markers),
+            markers: marker_tasks_for_all(&model, &markers),
             ..IkTrialTasks::default()
         };
-        solve_ik_trial(model, &markers, &tasks, &IkSettings::default(), |_, _| {}).unwrap()
+        solve_ik_trial(&model, &markers, &tasks, &IkSettings::default(), |_, _| {}).unwrap()
     };
     let unconstrained = solve(&free);
     // OpenSim 4.6's InverseKinematicsTool on the same coupled models (the three markers, weight 1,

@@ -6,10 +6,11 @@ use std::path::PathBuf;
 use borelli_core::kinematics::inverse::IkSettings;
 use borelli_io::c3d::C3dSettings;
 use borelli_io::opensim::{
-    ik_tool_settings, marker_tasks_for_all, read_ik_setup_file, read_osim_file, read_storage_file,
-    read_trc_file, solve_ik_setup, solve_ik_trial, write_storage, IkMarkerTask, IkTrialTasks,
-    MarkerTable, MotionType,
+    marker_tasks_for_all, read_osim_file, read_storage_file, read_trc_file, solve_ik_trial,
+    write_storage, IkMarkerTask, IkTrialTasks, MarkerTable, MotionType,
 };
+use borelli_io::tools::{InverseKinematicsTool, Tool};
+use borelli_io::LoadedModel;
 
 mod shared;
 
@@ -25,16 +26,11 @@ fn gait2354_walk_ik_reproduces_opensims_reference_motion() {
     ) else {
         return;
     };
-    let setup = read_ik_setup_file(&setup_path).unwrap();
-    let run = solve_ik_setup(
-        &setup,
-        &ik_tool_settings(setup.accuracy),
-        &C3dSettings::default(),
-        |_, _| {},
-    )
-    .unwrap();
+    let tool =
+        InverseKinematicsTool::from_setup_file(&setup_path, &C3dSettings::default()).unwrap();
+    let run = tool.run(&mut |_| {}).unwrap();
     let reference = read_storage_file(&reference_path).unwrap();
-    let motion = run.trial.motion(&run.model).unwrap();
+    let motion = run.motion.clone();
     assert_eq!(motion.row_count(), reference.row_count());
     assert_eq!(motion.labels(), reference.labels());
     // Written and read back, the motion is the same table.
@@ -44,7 +40,7 @@ fn gait2354_walk_ik_reproduces_opensims_reference_motion() {
     assert!(again.in_degrees());
 
     let mut failures = Vec::new();
-    for (k, coordinate) in run.model.coordinates.iter().enumerate() {
+    for (k, coordinate) in tool.model().coordinates.iter().enumerate() {
         let ours = &motion.columns()[k];
         let theirs = reference.column(&coordinate.name).unwrap();
         let mut squared = 0.0;
@@ -68,23 +64,23 @@ fn gait2354_walk_ik_reproduces_opensims_reference_motion() {
     }
     assert!(failures.is_empty(), "{failures:#?}");
     // The marker errors table holds each frame's own errors.
-    let errors = run.trial.marker_errors().unwrap();
-    for (row, frame) in run.trial.frames.iter().enumerate() {
+    let errors = &run.marker_errors;
+    for (row, frame) in run.frames.iter().enumerate() {
         let n = frame.markers_used as f64;
-        assert_eq!(frame.markers_used, run.trial.markers.len());
+        assert_eq!(frame.markers_used, run.markers.len());
         assert!((errors.columns()[0][row] - n * frame.rms_error.powi(2)).abs() < 1e-12);
         assert!(frame.rms_error <= frame.max_error);
     }
-    let worst = run.trial.worst_frame().unwrap();
+    let worst = run.worst_frame().unwrap();
     eprintln!(
         "markers {}: rms {:.4} m, worst {:.4} m at {} s",
-        run.trial.markers.len(),
-        run.trial.rms_error(),
+        run.markers.len(),
+        run.rms_marker_error_m,
         worst.max_error,
         worst.time
     );
     // The unscaled gait2354 model leaves errors of centimetres; this bound catches a broken fit.
-    assert!(run.trial.rms_error() < 0.03);
+    assert!(run.rms_marker_error_m < 0.03);
 }
 
 #[test]
@@ -95,7 +91,7 @@ fn arm26_elbow_flexion_trial_follows_the_elbow() {
     ) else {
         return;
     };
-    let model = read_osim_file(&model_path).unwrap();
+    let model = LoadedModel::from(read_osim_file(&model_path).unwrap());
     let markers = read_trc_file(&trc_path).unwrap();
     let tasks = IkTrialTasks {
         markers: marker_tasks_for_all(&model, &markers),
@@ -152,7 +148,7 @@ fn markers_without_an_applied_task_do_not_take_part() {
     ) else {
         return;
     };
-    let model = read_osim_file(&model_path).unwrap();
+    let model = LoadedModel::from(read_osim_file(&model_path).unwrap());
     let markers = read_trc_file(&trc_path).unwrap();
     let mut all = marker_tasks_for_all(&model, &markers);
     all[0].apply = false;
@@ -182,7 +178,7 @@ fn a_marker_missing_from_a_frame_is_left_out_of_that_frame_only() {
     ) else {
         return;
     };
-    let model = read_osim_file(&model_path).unwrap();
+    let model = LoadedModel::from(read_osim_file(&model_path).unwrap());
     let full = read_trc_file(&trc_path).unwrap();
     // The wrist marker lost in frame 5.
     let mut positions: Vec<_> = (0..full.frame_count())

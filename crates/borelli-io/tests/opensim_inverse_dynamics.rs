@@ -5,8 +5,9 @@ mod shared;
 
 use borelli_io::c3d::C3dSettings;
 use borelli_io::opensim::{
-    read_external_loads_file, read_storage_file, read_storage_str, write_storage, IdSetupTrial,
+    read_external_loads_file, read_storage_file, read_storage_str, write_storage,
 };
+use borelli_io::tools::InverseDynamicsTool;
 
 /// Each column's worst difference from the reference, as a fraction of the reference column's
 /// range, worst first.
@@ -50,8 +51,9 @@ fn gait2354_walk_inverse_dynamics_matches_opensim_within_a_hundredth_of_a_percen
     ) else {
         return;
     };
-    let run = IdSetupTrial::read(&setup, Some(&motion), &C3dSettings::default()).unwrap();
-    let ours = run.trial.solve().unwrap();
+    let tool = InverseDynamicsTool::from_setup_file(&setup, Some(&motion), &C3dSettings::default())
+        .unwrap();
+    let ours = tool.trial().solve().unwrap();
     let reference = read_storage_file(&reference).unwrap();
     assert_eq!(ours.row_count(), reference.row_count());
     for (t, r) in ours.times().iter().zip(reference.times()) {
@@ -84,8 +86,9 @@ fn written_generalized_forces_read_back_with_opensim_column_names() {
     ) else {
         return;
     };
-    let run = IdSetupTrial::read(&setup, Some(&motion), &C3dSettings::default()).unwrap();
-    let ours = run.trial.solve().unwrap();
+    let tool = InverseDynamicsTool::from_setup_file(&setup, Some(&motion), &C3dSettings::default())
+        .unwrap();
+    let ours = tool.trial().solve().unwrap();
     let again = read_storage_str(&write_storage(&ours, 8), "inverse_dynamics.sto").unwrap();
     assert_eq!(again.name(), "Inverse Dynamics Generalized Forces");
     assert_eq!(again.labels(), ours.labels());

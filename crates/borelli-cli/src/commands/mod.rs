@@ -9,7 +9,6 @@ pub mod examples;
 pub mod fd;
 pub mod fk;
 pub mod id;
-pub mod id_trial;
 pub mod ik;
 pub mod model;
 pub mod muscle;

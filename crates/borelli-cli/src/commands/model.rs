@@ -164,18 +164,18 @@ fn point_kind(kind: PointKind) -> &'static str {
 fn list_report() -> Report {
     let mut t = Table::new("built-in models", &["name", "subjects", "description"]);
     let mut items = Vec::new();
-    for (name, subjects, about) in crate::model_arg::BUILT_IN {
-        let subjects: &[&str] = if *subjects {
+    for m in &borelli_core::models::registry::BUILT_IN_MODELS {
+        let subjects: &[&str] = if m.has_female {
             &["male", "female"]
         } else {
             &["male"]
         };
         t.push(vec![
-            name.to_string(),
+            m.name.to_string(),
             subjects.join(", "),
-            about.to_string(),
+            m.description.to_string(),
         ]);
-        items.push(json!({"name": name, "subjects": subjects, "description": about}));
+        items.push(json!({"name": m.name, "subjects": subjects, "description": m.description}));
     }
     Report {
         json: Value::Array(items),

@@ -2,8 +2,9 @@
 //! (cycloidal, linear, quintic), joint-space trajectories of named model coordinates, Cartesian-offset
 //! trajectories of a planar end point, and one-dof constant-velocity and constant-acceleration
 //! kinematics (NotesBook §4.1.2, §4.2.1, §4.2.2, §5.2, §6.2); and for measured motion, OpenSim's
-//! zero-phase Butterworth low-pass filter, the natural quintic spline that differentiates it, and
-//! the natural cubic spline that interpolates measured loads.
+//! zero-phase Butterworth low-pass filter, the natural quintic spline that differentiates it, a
+//! recorded motion prepared with both as OpenSim's tools prepare it ([`MeasuredMotion`]), and the
+//! natural cubic spline that interpolates measured loads.
 //! SI units: rad or m, per s, per s².
 
 mod cartesian;
@@ -13,6 +14,7 @@ mod cycloidal;
 mod error;
 mod filter;
 mod linear;
+mod measured;
 mod profile;
 mod quintic;
 mod quintic_spline;
@@ -25,6 +27,7 @@ pub use cycloidal::Cycloidal;
 pub use error::MotionError;
 pub use filter::{butterworth_lowpass, effective_cutoff, pad_mirrored};
 pub use linear::LinearRamp;
+pub use measured::{MeasuredColumn, MeasuredMotion, MeasuredMotionError, MeasuredMotionSettings};
 pub use profile::{rate_times, sample_times, MotionProfile, MotionState, Samples, MAX_SAMPLES};
 pub use quintic::Quintic;
 pub use quintic_spline::{KnotPosition, QuinticKnots, QuinticSpline};

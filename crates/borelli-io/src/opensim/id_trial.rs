@@ -5,23 +5,18 @@
 //! generalized forces τ = M(q) q̈ + C(q, q̇) − G(q) − Jᵀ f_ext by recursive Newton–Euler, the
 //! ExternalLoads applied at their points of application in the current pose, constraints ignored.
 
-use std::path::{Path, PathBuf};
-
 use borelli_core::dynamics::rnea;
 use borelli_core::kinematics::{forward_kinematics, KinematicsError};
 use borelli_core::model::{BodyId, Data};
-use borelli_core::motion::{
-    butterworth_lowpass, pad_mirrored, MotionError, QuinticKnots, QuinticSpline,
-};
+use borelli_core::motion::{MeasuredColumn, MeasuredMotion, MeasuredMotionSettings, MotionError};
 use borelli_core::spatial::Vec3;
 use borelli_core::statics::{ExternalLoad, LoadFrame};
 
 use super::error::{OpenSimFileError, TableError};
-use super::external_loads::{read_external_loads_file, AppliedForce, LoadData};
-use super::model::{read_osim_file_parts, MotionType, OsimModel, OsimParts};
-use super::setup::{read_id_setup_file, IdSetup};
-use super::storage::{read_storage_file, Table};
-use crate::c3d::C3dSettings;
+use super::external_loads::{AppliedForce, LoadData};
+use super::model::MotionType;
+use super::storage::Table;
+use crate::model_source::LoadedModel;
 
 /// The name OpenSim gives the table of generalized forces (its first header line).
 pub const ID_TABLE_NAME: &str = "Inverse Dynamics Generalized Forces";
@@ -51,6 +46,17 @@ pub enum IdTrialError {
         /// What the filter or the spline found.
         error: MotionError,
     },
+    /// A coordinates file with no column for any of the model's coordinates: a motion of
+    /// another model.
+    #[error("{file}: no column names a coordinate of model '{model}' (its coordinates: {coordinates}); is it a motion of another model?")]
+    NoCoordinateColumn {
+        /// The coordinates file.
+        file: String,
+        /// The model's name.
+        model: String,
+        /// The model's coordinates, comma-separated.
+        coordinates: String,
+    },
     /// An external force on, or expressed in, a body the model does not have.
     #[error("external force '{force}' names body '{body}', which the model does not have")]
     UnknownBody {
@@ -72,225 +78,103 @@ pub enum IdTrialError {
     Table(#[from] TableError),
 }
 
-/// How the coordinates are prepared and which frames are solved.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct IdTrialSettings {
-    /// Low-pass cutoff for the coordinates, Hz (`lowpass_cutoff_frequency_for_coordinates`);
-    /// `None`: not filtered (OpenSim's default −1).
-    pub lowpass_cutoff: Option<f64>,
-    /// First and last times solved, s, clipped to the (padded) data as OpenSim clips them;
-    /// `None`: the coordinates file's first and last times. (OpenSim's own default, an infinite
-    /// range, would also solve the padding, where no loads are measured.)
-    pub time_range: Option<(f64, f64)>,
-}
+/// How the coordinates are prepared and which frames are solved: the low-pass cutoff and the
+/// time range of the core's measured-motion preparation.
+pub type IdTrialSettings = MeasuredMotionSettings;
 
 /// A trial ready to solve frame by frame: the model, the splined coordinates, the loads and the
 /// output time stamps.
 #[derive(Debug, Clone)]
 pub struct IdTrial {
-    osim: OsimModel,
-    /// One spline per model coordinate, in `v` order; rad or m against s.
-    splines: Vec<QuinticSpline>,
+    model: LoadedModel,
+    /// The model's coordinates in `v` order, splined; rad or m against s; its output stamps.
+    motion: MeasuredMotion,
     loads: Option<LoadData>,
     /// Per force of `loads`, in file order: the bodies it acts on, its force is expressed in and
     /// its point is expressed in, looked up by name once.
     load_bodies: Vec<[BodyId; 3]>,
-    /// The output time stamps, s.
-    times: Vec<f64>,
     /// Model coordinates the coordinates file has no column for.
     missing: Vec<String>,
 }
 
-/// A trial read from an `<InverseDynamicsTool>` setup, with where the setup says to write.
-#[derive(Debug, Clone)]
-pub struct IdSetupTrial {
-    /// The setup as read.
-    pub setup: IdSetup,
-    /// The trial.
-    pub trial: IdTrial,
-    /// The coordinates file used.
-    pub coordinates_file: PathBuf,
-    /// `results_directory/output_gen_force_file`, when the setup names an output file.
-    pub output_file: Option<PathBuf>,
-}
-
-impl IdSetupTrial {
-    /// Reads the setup at `path` and everything it names (model, coordinates, ExternalLoads and
-    /// their data), relative paths against the setup's folder. `coordinates` replaces the setup's
-    /// `<coordinates_file>` when given; a `.c3d` ExternalLoads datafile is converted with `c3d`.
-    pub fn read(
-        path: &Path,
-        coordinates: Option<&Path>,
-        c3d: &C3dSettings,
-    ) -> Result<IdSetupTrial, IdTrialError> {
-        let setup = read_id_setup_file(path)?;
-        let missing = |what| IdTrialError::MissingSetting {
-            setup: path.display().to_string(),
-            what,
-        };
-        let model_file = setup
-            .model_file
-            .clone()
-            .ok_or_else(|| missing("<model_file>"))?;
-        let coordinates_file = match coordinates {
-            Some(file) => file.to_path_buf(),
-            None => setup
-                .coordinates_file
-                .clone()
-                .ok_or_else(|| missing("<coordinates_file>"))?,
-        };
-        let osim = read_osim_file_parts(&model_file, OsimParts::SKELETON)?;
-        let table = read_storage_file(&coordinates_file)?;
-        let loads = setup
-            .external_loads_file
-            .as_ref()
-            .map(|file| {
-                read_external_loads_file(file)?
-                    .read_data(c3d)?
-                    .with_cubic_splines()
-            })
-            .transpose()?;
-        let settings = IdTrialSettings {
-            lowpass_cutoff: setup.lowpass_cutoff_frequency_for_coordinates,
-            time_range: setup.time_range,
-        };
-        let trial = IdTrial::new(
-            osim,
-            &table,
-            &coordinates_file.display().to_string(),
-            loads,
-            settings,
-        )?;
-        let output_file = setup
-            .output_gen_force_file
-            .as_ref()
-            .map(|file| setup.results_directory.join(file));
-        Ok(IdSetupTrial {
-            setup,
-            trial,
-            coordinates_file,
-            output_file,
-        })
-    }
-}
-
 impl IdTrial {
     /// Prepares `coordinates` (a table named `origin` in errors, with a column per model
-    /// coordinate — a coordinate without one stays at its default value — in degrees for rotational coordinates when it says `inDegrees=yes`) as OpenSim's
-    /// InverseDynamicsTool does (FORMATS.md §6), with `loads` acting on the model.
-    ///
-    /// With a cutoff: the table is padded by `nRows / 2` mirrored rows at each end (times too);
-    /// if its mean time step exceeds the smallest by more than machine epsilon it is resampled at
-    /// the smallest step from its first time, by quintic splines; then each column is filtered by
-    /// [`butterworth_lowpass`]. The output times are the table's own stamps from the one at or
-    /// before the range's start to the one at or before its end.
+    /// coordinate — a coordinate without one stays at its default value — in degrees for
+    /// rotational coordinates when it says `inDegrees=yes`) as OpenSim's InverseDynamicsTool does
+    /// (FORMATS.md §6, [`MeasuredMotion::prepare`]: padded, resampled, low-pass filtered and
+    /// splined), with `loads` acting on the model. The output times are the table's own stamps
+    /// from the one at or before the range's start to the one at or before its end.
     pub fn new(
-        osim: OsimModel,
+        model: LoadedModel,
         coordinates: &Table,
         origin: &str,
         loads: Option<LoadData>,
         settings: IdTrialSettings,
     ) -> Result<IdTrial, IdTrialError> {
-        let signal = |column: &str, error| IdTrialError::Signal {
-            file: origin.to_string(),
-            column: column.to_string(),
-            error,
-        };
         // A coordinate without a column keeps its default value, as in OpenSim (which says so).
-        let missing: Vec<String> = osim
+        let missing: Vec<String> = model
             .model
             .coordinates()
             .iter()
             .filter(|c| coordinates.column(&c.name).is_none())
             .map(|c| c.name.clone())
             .collect();
-        let mut columns: Vec<Vec<f64>> = osim
+        if !model.model.coordinates().is_empty() && missing.len() == model.model.coordinates().len()
+        {
+            return Err(IdTrialError::NoCoordinateColumn {
+                file: origin.to_string(),
+                model: model.name().to_string(),
+                coordinates: missing.join(", "),
+            });
+        }
+        let columns: Vec<MeasuredColumn> = model
             .model
             .coordinates()
             .iter()
-            .map(|c| match coordinates.column(&c.name) {
-                Some(column) => column.to_vec(),
-                None => vec![c.default_value; coordinates.row_count()],
+            .zip(&model.coordinates)
+            .map(|(c, info)| match coordinates.column(&c.name) {
+                Some(column) => MeasuredColumn {
+                    name: c.name.clone(),
+                    values: column.to_vec(),
+                    degrees: coordinates.in_degrees() && info.motion_type == MotionType::Rotational,
+                },
+                None => MeasuredColumn {
+                    name: c.name.clone(),
+                    values: vec![c.default_value; coordinates.row_count()],
+                    degrees: false,
+                },
             })
             .collect();
-        let names: Vec<&str> = osim
-            .model
-            .coordinates()
-            .iter()
-            .map(|c| c.name.as_str())
-            .collect();
-        let mut times = coordinates.times().to_vec();
-        if times.is_empty() {
-            return Err(signal(
-                "time",
-                MotionError::NotEnoughSamples {
-                    what: "inverse dynamics",
-                    needed: 3,
-                    found: 0,
-                },
-            ));
-        }
-        let recorded = (times[0], times[times.len() - 1]);
-        if let Some(cutoff) = settings.lowpass_cutoff {
-            let pad = times.len() / 2;
-            times = pad_mirrored(&times, pad).map_err(|e| signal("time", e))?;
-            for (column, name) in columns.iter_mut().zip(&names) {
-                *column = pad_mirrored(column, pad).map_err(|e| signal(name, e))?;
-            }
-            let dt = smallest_step(&times);
-            let mean = (times[times.len() - 1] - times[0]) / (times.len() - 1) as f64;
-            if mean - dt > f64::EPSILON {
-                let resampled = resample_times(&times, dt);
-                let splines = fit_quintic(&times, &columns, &names, signal)?;
-                // The columns share their knots: each time is placed among them once.
-                let positions: Vec<_> = match splines.first() {
-                    Some(spline) => resampled.iter().map(|&t| spline.position(t)).collect(),
-                    None => Vec::new(),
-                };
-                for (column, spline) in columns.iter_mut().zip(&splines) {
-                    *column = positions.iter().map(|&p| spline.evaluate_at(p).0).collect();
+        let motion =
+            MeasuredMotion::prepare(coordinates.times(), columns, &settings).map_err(|e| {
+                IdTrialError::Signal {
+                    file: origin.to_string(),
+                    column: e.column,
+                    error: e.error,
                 }
-                times = resampled;
-            }
-            for (column, name) in columns.iter_mut().zip(&names) {
-                *column = butterworth_lowpass(column, dt, cutoff).map_err(|e| signal(name, e))?;
-            }
-        }
-        if coordinates.in_degrees() {
-            for (column, c) in columns.iter_mut().zip(&osim.coordinates) {
-                if c.motion_type == MotionType::Rotational && !missing.contains(&c.name) {
-                    column.iter_mut().for_each(|v| *v = v.to_radians());
-                }
-            }
-        }
-        let splines = fit_quintic(&times, &columns, &names, signal)?;
-        let (first, last) = (times[0], times[times.len() - 1]);
-        let (start, end) = settings.time_range.unwrap_or(recorded);
-        let (start, end) = (start.max(first), end.min(last));
-        let output = times[find_index(&times, start)..=find_index(&times, end)].to_vec();
+            })?;
         let mut load_bodies = Vec::new();
         if let Some(loads) = &loads {
-            for force in loads.forces_at(output[0])? {
+            for force in loads.forces_at(motion.times()[0])? {
                 load_bodies.push([
-                    body_id(&osim, &force, force.body)?,
-                    body_id(&osim, &force, force.force_frame)?,
-                    body_id(&osim, &force, force.point_frame)?,
+                    body_id(&model, &force, force.body)?,
+                    body_id(&model, &force, force.force_frame)?,
+                    body_id(&model, &force, force.point_frame)?,
                 ]);
             }
         }
         Ok(IdTrial {
-            osim,
-            splines,
+            model,
+            motion,
             loads,
             load_bodies,
-            times: output,
             missing,
         })
     }
 
     /// The model.
-    pub fn osim(&self) -> &OsimModel {
-        &self.osim
+    pub fn model(&self) -> &LoadedModel {
+        &self.model
     }
 
     /// The model coordinates the coordinates file has no column for: they stay at their default
@@ -301,13 +185,13 @@ impl IdTrial {
 
     /// The output time stamps, s.
     pub fn times(&self) -> &[f64] {
-        &self.times
+        self.motion.times()
     }
 
     /// The output column labels in the model's `v` order (the multibody-tree order):
     /// `<coord>_moment` for rotational coordinates and `<coord>_force` for the others.
     pub fn labels(&self) -> Vec<String> {
-        self.osim
+        self.model
             .coordinates
             .iter()
             .map(|c| match c.motion_type {
@@ -320,9 +204,9 @@ impl IdTrial {
     /// Buffers for [`IdTrial::solve_frame`]: the model's [`Data`], q, q̇, q̈ and one load per
     /// external force.
     pub fn workspace(&self) -> IdWorkspace {
-        let n = self.splines.len();
+        let n = self.motion.column_count();
         IdWorkspace {
-            data: Data::new(&self.osim.model),
+            data: Data::new(&self.model.model),
             q: vec![0.0; n],
             v: vec![0.0; n],
             a: vec![0.0; n],
@@ -332,21 +216,10 @@ impl IdTrial {
 
     /// q (rad, m), q̇ and q̈ at `time` (s) from the coordinate splines, each len nv.
     pub fn state_at(&self, time: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-        let n = self.splines.len();
+        let n = self.motion.column_count();
         let (mut q, mut v, mut a) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        self.state_into(time, &mut q, &mut v, &mut a);
+        self.motion.state_into(time, &mut q, &mut v, &mut a);
         (q, v, a)
-    }
-
-    /// [`IdTrial::state_at`] into buffers of len nv.
-    fn state_into(&self, time: f64, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
-        // The splines share their knots: the time is placed among them once.
-        let Some(position) = self.splines.first().map(|s| s.position(time)) else {
-            return;
-        };
-        for (i, spline) in self.splines.iter().enumerate() {
-            (q[i], v[i], a[i]) = spline.evaluate_at(position);
-        }
     }
 
     /// The generalized forces of output frame `frame` (N·m or N, len nv, `v` order), in
@@ -356,11 +229,12 @@ impl IdTrial {
         frame: usize,
         workspace: &'w mut IdWorkspace,
     ) -> Result<&'w [f64], IdTrialError> {
-        let time = self.times[frame];
+        let time = self.motion.times()[frame];
         let dynamics = |error| IdTrialError::Dynamics { time, error };
         let ws = workspace;
-        self.state_into(time, &mut ws.q, &mut ws.v, &mut ws.a);
-        let model = &self.osim.model;
+        self.motion
+            .state_into(time, &mut ws.q, &mut ws.v, &mut ws.a);
+        let model = &self.model.model;
         if let Some(data_loads) = &self.loads {
             // A load whose point or axes belong to a third body needs the poses before the
             // dynamics; the rest the dynamics places itself.
@@ -396,8 +270,9 @@ impl IdTrial {
     /// Every output frame solved: the table OpenSim writes as `inverse_dynamics.sto`.
     pub fn solve(&self) -> Result<Table, IdTrialError> {
         let mut workspace = self.workspace();
-        let mut columns = vec![Vec::with_capacity(self.times.len()); self.splines.len()];
-        for frame in 0..self.times.len() {
+        let frames = self.times().len();
+        let mut columns = vec![Vec::with_capacity(frames); self.motion.column_count()];
+        for frame in 0..frames {
             for (column, &value) in columns
                 .iter_mut()
                 .zip(self.solve_frame(frame, &mut workspace)?)
@@ -414,7 +289,7 @@ impl IdTrial {
         Ok(Table::new(
             ID_TABLE_NAME,
             self.labels(),
-            self.times.clone(),
+            self.times().to_vec(),
             columns,
             false,
         )?)
@@ -492,70 +367,12 @@ fn placement([body, frame, point_frame]: [BodyId; 3], has_point: bool) -> Option
     }
 }
 
-fn body_id(osim: &OsimModel, force: &AppliedForce, name: &str) -> Result<BodyId, IdTrialError> {
-    osim.model
+fn body_id(model: &LoadedModel, force: &AppliedForce, name: &str) -> Result<BodyId, IdTrialError> {
+    model
+        .model
         .body_id(name)
         .ok_or_else(|| IdTrialError::UnknownBody {
             force: force.name.to_string(),
             body: name.to_string(),
         })
-}
-
-/// The natural quintic spline of each column (named by `names` in errors) at knots `times`,
-/// fitted together on one factorization.
-fn fit_quintic(
-    times: &[f64],
-    columns: &[Vec<f64>],
-    names: &[&str],
-    signal: impl Fn(&str, MotionError) -> IdTrialError,
-) -> Result<Vec<QuinticSpline>, IdTrialError> {
-    let knots = QuinticKnots::new(times).map_err(|e| signal("time", e))?;
-    let columns: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
-    knots
-        .interpolate_columns(&columns)
-        .map_err(|(j, e)| signal(names[j], e))
-}
-
-fn smallest_step(times: &[f64]) -> f64 {
-    times
-        .windows(2)
-        .map(|w| w[1] - w[0])
-        .fold(f64::INFINITY, f64::min)
-}
-
-/// OpenSim's resampled stamps: from the first time, adding `dt` while not past the last.
-fn resample_times(times: &[f64], dt: f64) -> Vec<f64> {
-    let last = times[times.len() - 1];
-    let mut out = Vec::new();
-    let mut t = times[0];
-    while t <= last {
-        out.push(t);
-        t += dt;
-    }
-    out
-}
-
-/// OpenSim's `Storage::findIndex`: the last row whose time is at or before `time` (0 when none).
-fn find_index(times: &[f64], time: f64) -> usize {
-    times.partition_point(|&t| t <= time).saturating_sub(1)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn find_index_takes_the_stamp_at_or_before() {
-        let times = [0.0, 0.1, 0.2, 0.3];
-        assert_eq!(find_index(&times, 0.15), 1);
-        assert_eq!(find_index(&times, 0.2), 2);
-        assert_eq!(find_index(&times, -1.0), 0);
-        assert_eq!(find_index(&times, 9.0), 3);
-    }
-
-    #[test]
-    fn resampled_stamps_accumulate_the_step() {
-        let t = resample_times(&[0.0, 0.25, 0.5, 1.0], 0.25);
-        assert_eq!(t, vec![0.0, 0.25, 0.5, 0.75, 1.0]);
-    }
 }

@@ -12,19 +12,16 @@
 //! coordinate weights as `2 ωⱼ`), with clamped coordinates inside their ranges (OpenSim's
 //! `AssemblySolver` restricts only those) and locked coordinates held at their defaults.
 
-use std::path::Path;
-
 use borelli_core::kinematics::inverse::{
     inverse_kinematics, IkSettings, IkStatus, IkTarget, IkWorkspace,
 };
 use borelli_core::model::{PointId, PointKind};
 
 use super::error::{IkTrialError, TableError};
-use super::model::{read_osim_file_parts, MotionType, OsimModel, OsimParts};
-use super::setup::{CoordinateTarget, IkCoordinateTask, IkMarkerTask, IkSetup};
-use super::storage::{read_storage_file, Table};
-use super::trc::{read_marker_file, MarkerTable};
-use crate::c3d::C3dSettings;
+use super::setup::{CoordinateTarget, IkCoordinateTask, IkMarkerTask};
+use super::storage::Table;
+use super::trc::MarkerTable;
+use crate::model_source::LoadedModel;
 
 /// Times within this of a time range's ends count as inside it, s: marker files round their times.
 const TIME_TOLERANCE: f64 = 1e-6;
@@ -45,17 +42,21 @@ pub struct IkTrialTasks {
 }
 
 /// One solved frame (its coordinates are [`IkTrial::coordinates`]).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct IkFrame {
     /// The marker file's time stamp, s.
+    #[serde(rename = "time_s")]
     pub time: f64,
     /// Markers that took part (present in this frame).
     pub markers_used: usize,
     /// Σ‖eᵢ‖² over those markers, unweighted, m².
+    #[serde(rename = "total_squared_error_m2")]
     pub total_squared_error: f64,
     /// √(Σ‖eᵢ‖² / n), m.
+    #[serde(rename = "rms_error_m")]
     pub rms_error: f64,
     /// The largest ‖eᵢ‖, m.
+    #[serde(rename = "max_error_m")]
     pub max_error: f64,
     /// Solver iterations.
     pub iterations: usize,
@@ -95,18 +96,9 @@ pub fn ik_tool_settings(accuracy: f64) -> IkSettings {
     }
 }
 
-/// A setup run: the model it names and its trial.
-#[derive(Debug, Clone)]
-pub struct IkSetupTrial {
-    /// The setup's model.
-    pub model: OsimModel,
-    /// The solved trial.
-    pub trial: IkTrial,
-}
-
 /// One task of weight 1 for every marker of `model` that `markers` also has, in marker-file
 /// order: the tasks of a trial solved without a setup.
-pub fn marker_tasks_for_all(model: &OsimModel, markers: &MarkerTable) -> Vec<IkMarkerTask> {
+pub fn marker_tasks_for_all(model: &LoadedModel, markers: &MarkerTable) -> Vec<IkMarkerTask> {
     markers
         .names()
         .iter()
@@ -119,7 +111,7 @@ pub fn marker_tasks_for_all(model: &OsimModel, markers: &MarkerTable) -> Vec<IkM
         .collect()
 }
 
-fn model_marker(model: &OsimModel, name: &str) -> Option<usize> {
+fn model_marker(model: &LoadedModel, name: &str) -> Option<usize> {
     model
         .model
         .points()
@@ -137,7 +129,7 @@ fn model_marker(model: &OsimModel, name: &str) -> Option<usize> {
 /// task has no values), or a frame cannot be solved (an input that is not finite). A frame whose
 /// solve stops at the iteration limit is kept, with [`IkStatus::MaxIterations`].
 pub fn solve_ik_trial(
-    model: &OsimModel,
+    model: &LoadedModel,
     markers: &MarkerTable,
     tasks: &IkTrialTasks,
     settings: &IkSettings,
@@ -284,61 +276,6 @@ pub fn solve_ik_trial(
     })
 }
 
-/// Runs an IK setup as OpenSim's tool does: reads its model, marker file (a `.trc`, or a `.c3d`
-/// converted with `c3d`) and (for `from_file` tasks) coordinate file, and solves its time range
-/// with its tasks (see [`solve_ik_trial`]). Nothing is written; see [`IkTrial::motion`] and
-/// [`IkTrial::marker_errors`].
-pub fn solve_ik_setup(
-    setup: &IkSetup,
-    settings: &IkSettings,
-    c3d: &C3dSettings,
-    progress: impl FnMut(usize, usize),
-) -> Result<IkSetupTrial, IkTrialError> {
-    let model_file = required(setup, &setup.model_file, "model_file")?;
-    let marker_file = required(setup, &setup.marker_file, "marker_file")?;
-    let model = read_osim_file_parts(model_file, OsimParts::SKELETON)?;
-    let markers = read_marker_file(marker_file, c3d)?;
-    let needs_values = setup
-        .coordinate_tasks
-        .iter()
-        .any(|t| t.apply && t.target == CoordinateTarget::FromFile);
-    let coordinate_values = match (&setup.coordinate_file, needs_values) {
-        (Some(file), true) => {
-            let mut table = read_storage_file(file)?;
-            table.to_radians(|label| is_rotational(&model, label));
-            Some(table)
-        }
-        _ => None,
-    };
-    let tasks = IkTrialTasks {
-        markers: setup.marker_tasks.clone(),
-        coordinates: setup.coordinate_tasks.clone(),
-        coordinate_values,
-        time_range: setup.time_range,
-    };
-    let trial = solve_ik_trial(&model, &markers, &tasks, settings, progress)?;
-    Ok(IkSetupTrial { model, trial })
-}
-
-fn required<'a>(
-    setup: &IkSetup,
-    path: &'a Option<std::path::PathBuf>,
-    what: &'static str,
-) -> Result<&'a Path, IkTrialError> {
-    path.as_deref().ok_or_else(|| IkTrialError::MissingSetting {
-        setup: setup.name.clone(),
-        what,
-    })
-}
-
-/// Whether `label` is a rotational coordinate of `model` (written in degrees in motion files).
-pub fn is_rotational(model: &OsimModel, label: &str) -> bool {
-    model
-        .coordinates
-        .iter()
-        .any(|c| c.name == label && c.motion_type == MotionType::Rotational)
-}
-
 impl IkTrial {
     /// Frame `frame`'s coordinates, in the model's coordinate order, rad or m; empty past the
     /// last frame.
@@ -351,7 +288,7 @@ impl IkTrial {
     /// `model` (the model the trial was solved on), rotational coordinates in degrees, the others
     /// in m (or as the model defines them), one row per frame at the marker file's times. Errors
     /// when a coordinate's name cannot be a column label (`time`, or with tabs or padding).
-    pub fn motion(&self, model: &OsimModel) -> Result<Table, TableError> {
+    pub fn motion(&self, model: &LoadedModel) -> Result<Table, TableError> {
         let labels: Vec<String> = model
             .model
             .coordinates()
@@ -363,7 +300,7 @@ impl IkTrial {
             .map(|k| self.values.iter().skip(k).step_by(n).copied().collect())
             .collect();
         let mut table = Table::new("Coordinates", labels, self.times(), columns, false)?;
-        table.to_degrees(|label| is_rotational(model, label));
+        table.to_degrees(|label| model.is_rotational(label));
         Ok(table)
     }
 

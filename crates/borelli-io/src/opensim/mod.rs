@@ -24,12 +24,9 @@ pub use external_loads::{
     read_external_loads_file, read_external_loads_str, AppliedForce, ExternalForce, ExternalLoads,
     LoadData,
 };
-pub use id_trial::{
-    IdSetupTrial, IdTrial, IdTrialError, IdTrialSettings, IdWorkspace, ID_TABLE_NAME,
-};
+pub use id_trial::{IdTrial, IdTrialError, IdTrialSettings, IdWorkspace, ID_TABLE_NAME};
 pub use ik_trial::{
-    ik_tool_settings, is_rotational, marker_tasks_for_all, solve_ik_setup, solve_ik_trial, IkFrame,
-    IkSetupTrial, IkTrial, IkTrialTasks,
+    ik_tool_settings, marker_tasks_for_all, solve_ik_trial, IkFrame, IkTrial, IkTrialTasks,
 };
 pub use model::{
     read_osim_file, read_osim_file_parts, read_osim_str, read_osim_str_parts, MotionType,

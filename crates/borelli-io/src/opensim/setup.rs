@@ -25,6 +25,9 @@ pub struct IkSetup {
     pub time_range: Option<(f64, f64)>,
     /// `<output_motion_file>`, the `.mot` the tool writes.
     pub output_motion_file: Option<PathBuf>,
+    /// `<results_directory>`, where the tool writes its marker errors,
+    /// `<name>_ik_marker_errors.sto` (default the setup file's folder).
+    pub results_directory: PathBuf,
     /// `<accuracy>`, the solver's tolerance (OpenSim's default 1e-5).
     pub accuracy: f64,
     /// `<constraint_weight>`: the penalty weight of the model's constraints; infinite (OpenSim's
@@ -166,6 +169,9 @@ pub fn read_ik_setup_str(
         coordinate_file: xml.path(tool, "coordinate_file", folder),
         time_range: xml.pair(tool, "time_range")?,
         output_motion_file: xml.path(tool, "output_motion_file", folder),
+        results_directory: xml
+            .path(tool, "results_directory", folder)
+            .unwrap_or_else(|| folder.to_path_buf()),
         accuracy: xml.number(tool, "accuracy")?.unwrap_or(1e-5),
         constraint_weight: xml
             .number(tool, "constraint_weight")?
@@ -290,12 +296,28 @@ pub fn read_analyze_setup_str(
 ) -> Result<AnalyzeSetup, OpenSimFileError> {
     let xml = Xml::parse(text, origin)?;
     let tool = xml.tool("AnalyzeTool")?;
-    let analysis = child(tool, "AnalysisSet")
-        .and_then(|set| child(set, "objects"))
+    let objects = child(tool, "AnalysisSet").and_then(|set| child(set, "objects"));
+    let analysis = objects
         .and_then(|objects| child(objects, "MuscleAnalysis"))
-        .ok_or_else(|| OpenSimFileError::Missing {
-            at: xml.at(tool),
-            what: "<MuscleAnalysis> in <AnalysisSet><objects>".to_string(),
+        .ok_or_else(|| {
+            let found: Vec<String> = objects
+                .into_iter()
+                .flat_map(|o| o.children().filter(Node::is_element))
+                .map(|a| format!("<{}>", a.tag_name()))
+                .collect();
+            match found.as_slice() {
+                [] => OpenSimFileError::Missing {
+                    at: xml.at(tool),
+                    what: "<MuscleAnalysis> in <AnalysisSet><objects>".to_string(),
+                },
+                _ => OpenSimFileError::Unsupported {
+                    at: xml.at(tool),
+                    what: format!(
+                        "an <AnalyzeTool> running {} (Borelli runs its <MuscleAnalysis>)",
+                        found.join(", ")
+                    ),
+                },
+            }
         })?;
     let names = |tag: &str| {
         let names: Vec<String> = xml

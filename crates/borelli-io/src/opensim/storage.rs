@@ -21,7 +21,7 @@ use crate::fixed_decimal::push_fixed;
 /// let again = read_storage_str(&write_storage(&table, 8), "knee.mot").unwrap();
 /// assert_eq!(again.column("knee_angle_r"), Some(&[10.0, 12.0][..]));
 /// ```
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Table {
     name: String,
     labels: Vec<String>,

@@ -72,10 +72,22 @@ impl<'a> Xml<'a> {
         } else {
             Some(root).filter(|r| r.has_tag_name(tag))
         };
-        element.ok_or_else(|| OpenSimFileError::WrongDocument {
-            at: self.at(root),
-            expected: format!("<{tag}> (alone or inside <OpenSimDocument>)"),
-            found: root.tag_name().to_string(),
+        element.ok_or_else(|| {
+            // Name the tool the file holds, not the document wrapped around it: a ScaleTool
+            // setup is told apart from an InverseKinematicsTool one by its first element.
+            let found = if root.has_tag_name("OpenSimDocument") {
+                root.children().find(|c| c.is_element()).map_or_else(
+                    || "OpenSimDocument".to_string(),
+                    |c| c.tag_name().to_string(),
+                )
+            } else {
+                root.tag_name().to_string()
+            };
+            OpenSimFileError::WrongDocument {
+                at: self.at(root),
+                expected: format!("<{tag}> (alone or inside <OpenSimDocument>)"),
+                found,
+            }
         })
     }
 
@@ -168,7 +180,13 @@ impl<'a> Xml<'a> {
     pub fn path(&self, node: Node<'_, 'a>, tag: &str, base: &Path) -> Option<PathBuf> {
         self.text_of(node, tag)
             .filter(|(_, text)| text != "Unassigned")
-            .map(|(_, text)| base.join(&*text))
+            .map(|(_, text)| {
+                // `./results/ik.mot` names the same file as `results/ik.mot`; say it that way.
+                base.join(&*text)
+                    .components()
+                    .filter(|c| !matches!(c, std::path::Component::CurDir))
+                    .collect()
+            })
     }
 }
 

@@ -24,9 +24,7 @@ use serde_json::{json, Value};
 use super::{cell, parse_activation, set_key, CurvesArg, Files, TendonArg};
 use crate::coordinates::{self, to_user, unit};
 use crate::model_arg::ModelArgs;
-use crate::output::{
-    csv_bytes, json_num, num, progress_bar, range_and_peak, Format, GlobalArgs, Report, Table,
-};
+use crate::output::{csv_bytes, json_num, num, range_and_peak, Format, GlobalArgs, Report, Table};
 use crate::parse::parse_trajectory;
 use crate::plot::{render_svg, LinePlot, Series};
 
@@ -243,8 +241,8 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
             lowpass_cutoff: args.lowpass,
             time_range,
         };
-        let (trial, motion) = recorded_motion(read_osim_file(model)?, file, settings)?;
-        let osim = trial.osim();
+        let osim = &read_osim_file(model)?;
+        let motion = recorded_motion(osim, file, settings)?;
         warn_model(osim, global);
         let name = osim.model.name().to_string();
         let tables = OpenSimTables {
@@ -313,15 +311,11 @@ fn warn_model(osim: &OsimModel, global: &GlobalArgs) {
 /// it — padded, resampled and low-pass filtered when a cutoff is given, rotational columns in
 /// radians, quintic splines for q and q̇ — the same preparation as the InverseDynamicsTool's,
 /// analysed at the file's own time stamps in the range.
-fn recorded_motion(
-    osim: OsimModel,
-    file: &Path,
-    settings: IdTrialSettings,
-) -> Result<(IdTrial, Motion)> {
+fn recorded_motion(osim: &OsimModel, file: &Path, settings: IdTrialSettings) -> Result<Motion> {
     let table = read_storage_file(file)?;
     let origin = file.display().to_string();
-    let trial = IdTrial::new(osim, &table, &origin, None, settings)?;
-    let model = &trial.osim().model;
+    let trial = IdTrial::new(osim.clone().into(), &table, &origin, None, settings)?;
+    let model = &trial.model().model;
     let times = trial.times().to_vec();
     let (mut q, mut v) = (
         Vec::with_capacity(times.len()),
@@ -339,14 +333,13 @@ fn recorded_motion(
         .filter(|(_, c)| table.column(&c.name).is_some())
         .map(|(i, _)| CoordinateId(i))
         .collect();
-    let motion = Motion {
+    Ok(Motion {
         times,
         q,
         v,
         moving,
         description: origin,
-    };
-    Ok((trial, motion))
+    })
 }
 
 /// `--setup`: the AnalyzeTool's MuscleAnalysis, written to its results directory or --output.
@@ -373,9 +366,9 @@ fn run_setup(path: &Path, args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()>
         lowpass_cutoff: setup.lowpass_cutoff_frequency_for_coordinates,
         time_range: setup.time_range,
     };
-    let (trial, motion) = recorded_motion(read_osim_file(model_file)?, coordinates, settings)
+    let osim = &read_osim_file(model_file)?;
+    let motion = recorded_motion(osim, coordinates, settings)
         .with_context(|| format!("--setup {}", path.display()))?;
-    let osim = trial.osim();
     warn_model(osim, global);
     let model = &osim.model;
     let analysis = &setup.muscle_analysis;
@@ -470,8 +463,7 @@ fn analyse(
         .collect();
     let mut data = Data::new(model);
     let mut arms = vec![0.0; model.nv()];
-    let bar = progress_bar(global, "muscles");
-    bar.set_length(n as u64);
+    let bar = crate::output::ProgressDisplay::new(global, "muscles", "samples");
     for i in 0..n {
         forward_kinematics(model, &mut data, &motion.q[i])?;
         for h in &mut histories {
@@ -486,9 +478,9 @@ fn analyse(
             h.velocity.push(velocity);
             h.arms.push(arms.clone());
         }
-        bar.inc(1);
+        bar.update(i + 1, n);
     }
-    bar.finish_and_clear();
+    drop(bar);
     for h in &mut histories {
         h.crossed = (0..model.coordinates().len())
             .map(CoordinateId)

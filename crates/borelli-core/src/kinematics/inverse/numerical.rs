@@ -202,7 +202,8 @@ impl Default for IkSettings {
 }
 
 /// Why the iteration stopped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum IkStatus {
     /// Every target within [`IkSettings::tolerance`].
     Reached,

@@ -3,6 +3,8 @@
 //! muscle tensions and structural reactions instead, the d'Alembert inertial loads added to the
 //! statics equilibrium equations. In one state or along a trajectory.
 
+mod trial;
+
 use std::fs;
 use std::path::PathBuf;
 
@@ -373,7 +375,7 @@ pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
         if args.samples.is_some() {
             bail!("--samples applies to a motion (--trajectory) only");
         }
-        return super::id_trial::run(args, global);
+        return trial::run(args, global);
     }
     let model = args.model.load()?;
     let loads = resolve_loads(&model, &args.loads)?;

@@ -1,9 +1,12 @@
-//! Results on stdout in the format the user picks, and files written so that a failure never leaves a
-//! partial file that looks complete.
+//! Results on stdout in the format the user picks ([`render`]: every result a typed value with a
+//! renderer), the options every command takes, notes and progress on stderr.
 //!
-//! Every command builds a [`Report`]: a JSON value holding everything, and the same results as titled
-//! tables for `table` (aligned columns for people) and `csv` (one CSV block per table; when there are
-//! several, each is preceded by a `# title` line and separated by a blank line).
+//! Commands not yet moved to a typed result build a [`Report`]: a JSON value holding everything,
+//! and the same results as titled tables for `table` and `csv`.
+
+mod render;
+
+pub use render::{files_table, note_replaced, print, Cell, CsvTable, Render};
 
 use std::fs;
 use std::io::{self, IsTerminal, Write};
@@ -116,7 +119,7 @@ impl Report {
                     if i > 0 {
                         writeln!(out)?;
                     }
-                    write_aligned(table, out)?;
+                    table.write_aligned(out)?;
                 }
                 Ok(())
             }
@@ -134,6 +137,13 @@ impl Report {
                 Ok(())
             }
         }
+    }
+}
+
+impl Table {
+    /// The table as aligned columns: numbers right-aligned, words left-aligned, its notes below.
+    pub fn write_aligned(&self, out: &mut impl Write) -> io::Result<()> {
+        write_aligned(self, out)
     }
 }
 
@@ -316,20 +326,49 @@ pub fn wrench_cells(planar: bool, w: &borelli_core::statics::Wrench) -> Vec<Stri
     }
 }
 
-/// A bar on stderr while the frames of a trial are worked through (`label` names the work: `IK`,
-/// `ID`), only when stderr is a terminal and notes are wanted; its length is set by the caller.
-pub fn progress_bar(global: &GlobalArgs, label: &str) -> ProgressBar {
-    if global.quiet || !io::stderr().is_terminal() {
-        return ProgressBar::hidden();
+/// A bar on stderr while the steps of a long run are worked through (`label` names the work: `IK`,
+/// `ID`), only when stderr is a terminal and notes are wanted; cleared when dropped.
+pub struct ProgressDisplay(ProgressBar);
+
+impl ProgressDisplay {
+    /// A bar for `label` counting `unit` (`frames`, `samples`).
+    pub fn new(global: &GlobalArgs, label: &str, unit: &str) -> Self {
+        if global.quiet || !io::stderr().is_terminal() {
+            return ProgressDisplay(ProgressBar::hidden());
+        }
+        let bar = ProgressBar::new(0);
+        bar.set_style(
+            ProgressStyle::with_template(&format!(
+                "{label} {{bar:40}} {{pos}}/{{len}} {unit}, {{eta}} left"
+            ))
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        ProgressDisplay(bar)
     }
-    let bar = ProgressBar::new(0);
-    bar.set_style(
-        ProgressStyle::with_template(&format!(
-            "{label} {{bar:40}} {{pos}}/{{len}} frames, {{eta}} left"
-        ))
-        .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    bar
+
+    /// `done` of `total` steps are done.
+    pub fn update(&self, done: usize, total: usize) {
+        self.0.set_length(total as u64);
+        self.0.set_position(done as u64);
+    }
+
+    /// The callback the library's tools take.
+    pub fn callback(&self) -> impl FnMut(borelli_io::tools::Progress) + '_ {
+        move |p| self.update(p.done, p.total)
+    }
+}
+
+impl Drop for ProgressDisplay {
+    fn drop(&mut self) {
+        self.0.finish_and_clear();
+    }
+}
+
+/// Prints every note on stderr (unless `--quiet`).
+pub fn notes<T: std::fmt::Display>(global: &GlobalArgs, notes: impl IntoIterator<Item = T>) {
+    for n in notes {
+        global.note(n);
+    }
 }
 
 #[cfg(test)]

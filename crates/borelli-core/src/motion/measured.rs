@@ -1,0 +1,251 @@
+//! A measured motion prepared as OpenSim 4's InverseDynamicsTool and AnalyzeTool prepare the
+//! coordinates of an inverse-kinematics result (OpenSim's `InverseDynamicsTool::run`,
+//! `AnalyzeTool::setStatesFromMotion`): padded, resampled when the time step is not uniform,
+//! low-pass filtered, converted from degrees, fitted with natural quintic splines and
+//! differentiated, then evaluated at the record's own time stamps within a time range. Nothing
+//! here is specific to one model format: the columns are a model's coordinates in `v` order.
+
+use super::{butterworth_lowpass, pad_mirrored, MotionError, QuinticKnots, QuinticSpline};
+
+/// How a measured motion is prepared and which of its time stamps are kept.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct MeasuredMotionSettings {
+    /// Low-pass cutoff for the coordinates, Hz (OpenSim's `lowpass_cutoff_frequency_for_coordinates`);
+    /// `None`: not filtered (OpenSim's default −1).
+    pub lowpass_cutoff: Option<f64>,
+    /// First and last times kept, s, clipped to the (padded) record as OpenSim clips them;
+    /// `None`: the record's first and last times. (OpenSim's own default, an infinite range,
+    /// would also keep the padding.)
+    pub time_range: Option<(f64, f64)>,
+}
+
+/// A column that cannot be filtered or splined.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("column '{column}': {error}")]
+pub struct MeasuredMotionError {
+    /// The column (`time` for the time stamps).
+    pub column: String,
+    /// What the filter or the spline found.
+    pub error: MotionError,
+}
+
+/// A measured column of a motion: its name, its values at the record's time stamps, and whether
+/// they are degrees to be turned into radians (after filtering, as OpenSim does).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeasuredColumn {
+    /// The coordinate's name, for errors.
+    pub name: String,
+    /// One value per time stamp, rad or m, or degrees when `degrees`.
+    pub values: Vec<f64>,
+    /// Whether `values` are degrees.
+    pub degrees: bool,
+}
+
+/// A motion ready to be evaluated: one natural quintic spline per column (rad or m against s)
+/// and the time stamps kept.
+#[derive(Debug, Clone)]
+pub struct MeasuredMotion {
+    splines: Vec<QuinticSpline>,
+    times: Vec<f64>,
+}
+
+impl MeasuredMotion {
+    /// Prepares `columns` recorded at `times` (s, increasing):
+    ///
+    /// With a cutoff the record is padded by `n / 2` mirrored rows at each end (times too,
+    /// `p[−k] = 2 x[0] − x[k]`); if its mean time step exceeds the smallest by more than machine
+    /// epsilon it is resampled at the smallest step from its first time, by quintic splines; then
+    /// each column is filtered by [`butterworth_lowpass`] (zero phase, third order). Degrees
+    /// become radians; every column is fitted with a natural quintic spline on the (padded)
+    /// stamps. The time stamps kept are the record's own, from the one at or before the range's
+    /// start to the one at or before its end (OpenSim's `Storage::findIndex`).
+    ///
+    /// ```
+    /// use borelli_core::motion::{MeasuredColumn, MeasuredMotion, MeasuredMotionSettings};
+    /// let times: Vec<f64> = (0..11).map(|i| 0.1 * i as f64).collect();
+    /// let column = MeasuredColumn { name: "knee".into(), values: times.iter().map(|t| 2.0 * t).collect(), degrees: false };
+    /// let motion = MeasuredMotion::prepare(&times, vec![column], &MeasuredMotionSettings::default())?;
+    /// let (mut q, mut v, mut a) = ([0.0], [0.0], [0.0]);
+    /// motion.state_into(0.55, &mut q, &mut v, &mut a);
+    /// assert!((q[0] - 1.1).abs() < 1e-12 && (v[0] - 2.0).abs() < 1e-9);
+    /// # Ok::<(), borelli_core::motion::MeasuredMotionError>(())
+    /// ```
+    pub fn prepare(
+        times: &[f64],
+        columns: Vec<MeasuredColumn>,
+        settings: &MeasuredMotionSettings,
+    ) -> Result<MeasuredMotion, MeasuredMotionError> {
+        let signal = |column: &str, error| MeasuredMotionError {
+            column: column.to_string(),
+            error,
+        };
+        if times.is_empty() {
+            return Err(signal(
+                "time",
+                MotionError::NotEnoughSamples {
+                    what: "a measured motion",
+                    needed: 3,
+                    found: 0,
+                },
+            ));
+        }
+        let names: Vec<String> = columns.iter().map(|c| c.name.clone()).collect();
+        let degrees: Vec<bool> = columns.iter().map(|c| c.degrees).collect();
+        let mut values: Vec<Vec<f64>> = columns.into_iter().map(|c| c.values).collect();
+        let mut times = times.to_vec();
+        let recorded = (times[0], times[times.len() - 1]);
+        if let Some(cutoff) = settings.lowpass_cutoff {
+            let pad = times.len() / 2;
+            times = pad_mirrored(&times, pad).map_err(|e| signal("time", e))?;
+            for (column, name) in values.iter_mut().zip(&names) {
+                *column = pad_mirrored(column, pad).map_err(|e| signal(name, e))?;
+            }
+            let dt = smallest_step(&times);
+            let mean = (times[times.len() - 1] - times[0]) / (times.len() - 1) as f64;
+            if mean - dt > f64::EPSILON {
+                let resampled = resample_times(&times, dt);
+                let splines = fit_quintic(&times, &values, &names)?;
+                // The columns share their knots: each time is placed among them once.
+                let positions: Vec<_> = match splines.first() {
+                    Some(spline) => resampled.iter().map(|&t| spline.position(t)).collect(),
+                    None => Vec::new(),
+                };
+                for (column, spline) in values.iter_mut().zip(&splines) {
+                    *column = positions.iter().map(|&p| spline.evaluate_at(p).0).collect();
+                }
+                times = resampled;
+            }
+            for (column, name) in values.iter_mut().zip(&names) {
+                *column = butterworth_lowpass(column, dt, cutoff).map_err(|e| signal(name, e))?;
+            }
+        }
+        for (column, _) in values.iter_mut().zip(&degrees).filter(|(_, d)| **d) {
+            column.iter_mut().for_each(|v| *v = v.to_radians());
+        }
+        let splines = fit_quintic(&times, &values, &names)?;
+        let (first, last) = (times[0], times[times.len() - 1]);
+        let (start, end) = settings.time_range.unwrap_or(recorded);
+        let (start, end) = (start.max(first), end.min(last));
+        let kept = times[find_index(&times, start)..=find_index(&times, end)].to_vec();
+        Ok(MeasuredMotion {
+            splines,
+            times: kept,
+        })
+    }
+
+    /// The time stamps kept, s.
+    pub fn times(&self) -> &[f64] {
+        &self.times
+    }
+
+    /// How many columns the motion has.
+    pub fn column_count(&self) -> usize {
+        self.splines.len()
+    }
+
+    /// Each column's value, rate and second rate at `time` (s) into `q`, `v`, `a` (each of len
+    /// [`MeasuredMotion::column_count`]: rad or m, per s, per s²); allocates nothing.
+    pub fn state_into(&self, time: f64, q: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        // The splines share their knots: the time is placed among them once.
+        let Some(position) = self.splines.first().map(|s| s.position(time)) else {
+            return;
+        };
+        for (i, spline) in self.splines.iter().enumerate() {
+            (q[i], v[i], a[i]) = spline.evaluate_at(position);
+        }
+    }
+}
+
+/// The natural quintic spline of each column (named by `names` in errors) at knots `times`,
+/// fitted together on one factorization.
+fn fit_quintic(
+    times: &[f64],
+    columns: &[Vec<f64>],
+    names: &[String],
+) -> Result<Vec<QuinticSpline>, MeasuredMotionError> {
+    let knots = QuinticKnots::new(times).map_err(|error| MeasuredMotionError {
+        column: "time".into(),
+        error,
+    })?;
+    let columns: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+    knots
+        .interpolate_columns(&columns)
+        .map_err(|(j, error)| MeasuredMotionError {
+            column: names[j].clone(),
+            error,
+        })
+}
+
+fn smallest_step(times: &[f64]) -> f64 {
+    times
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// OpenSim's resampled stamps: from the first time, adding `dt` while not past the last.
+fn resample_times(times: &[f64], dt: f64) -> Vec<f64> {
+    let last = times[times.len() - 1];
+    let mut out = Vec::new();
+    let mut t = times[0];
+    while t <= last {
+        out.push(t);
+        t += dt;
+    }
+    out
+}
+
+/// OpenSim's `Storage::findIndex`: the last row whose time is at or before `time` (0 when none).
+fn find_index(times: &[f64], time: f64) -> usize {
+    times.partition_point(|&t| t <= time).saturating_sub(1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn find_index_takes_the_stamp_at_or_before() {
+        let times = [0.0, 0.1, 0.2, 0.3];
+        assert_eq!(find_index(&times, 0.15), 1);
+        assert_eq!(find_index(&times, 0.2), 2);
+        assert_eq!(find_index(&times, -1.0), 0);
+        assert_eq!(find_index(&times, 9.0), 3);
+    }
+
+    #[test]
+    fn resampled_stamps_accumulate_the_step() {
+        let t = resample_times(&[0.0, 0.25, 0.5, 1.0], 0.25);
+        assert_eq!(t, vec![0.0, 0.25, 0.5, 0.75, 1.0]);
+    }
+
+    #[test]
+    fn degrees_become_radians_and_the_range_keeps_the_stamps_at_or_before_its_ends() {
+        let times: Vec<f64> = (0..21).map(|i| 0.05 * i as f64).collect();
+        let column = MeasuredColumn {
+            name: "elbow".into(),
+            values: times.iter().map(|t| 90.0 * t).collect(),
+            degrees: true,
+        };
+        let settings = MeasuredMotionSettings {
+            lowpass_cutoff: Some(6.0),
+            time_range: Some((0.22, 0.71)),
+        };
+        let motion = MeasuredMotion::prepare(&times, vec![column], &settings).unwrap();
+        assert!((motion.times()[0] - 0.2).abs() < 1e-12);
+        assert!((motion.times().last().unwrap() - 0.7).abs() < 1e-12);
+        let (mut q, mut v, mut a) = ([0.0], [0.0], [0.0]);
+        motion.state_into(0.5, &mut q, &mut v, &mut a);
+        // A straight line passes the filter and the spline unchanged but for the filter's
+        // transient from the trial's ends, micro-radians by mid-trial.
+        assert!((q[0] - 45f64.to_radians()).abs() < 1e-5, "{}", q[0]);
+        assert!((v[0] - 90f64.to_radians()).abs() < 1e-3, "{}", v[0]);
+    }
+
+    #[test]
+    fn a_record_without_rows_is_an_error_naming_the_time_column() {
+        let e = MeasuredMotion::prepare(&[], Vec::new(), &MeasuredMotionSettings::default())
+            .unwrap_err();
+        assert_eq!(e.column, "time");
+    }
+}
