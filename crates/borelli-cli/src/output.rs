@@ -300,7 +300,7 @@ pub fn wrench_headers(planar: bool) -> Vec<String> {
 }
 
 /// Cells of a wrench, matching [`wrench_headers`].
-pub fn wrench_cells(planar: bool, w: &borelli_core::statics::Wrench) -> Vec<String> {
+pub fn wrench_cells(planar: bool, w: &borelli_core::loads::Wrench) -> Vec<String> {
     let (f, m) = (&w.force, &w.moment);
     if planar {
         vec![num(f.x, 1), num(f.y, 1), num(m.z, 3)]

@@ -4,13 +4,14 @@
 
 mod common;
 
-use borelli_core::dynamics::{aba, crba, inertial_loads, joint_wrench, kinetic_energy, rnea};
+use borelli_core::dynamics::{aba, crba, joint_wrench, kinetic_energy, rnea};
 use borelli_core::kinematics::{
     forward_kinematics, forward_kinematics_acceleration, forward_kinematics_velocity,
 };
+use borelli_core::loads::{inertial_loads, ExternalLoad, LoadFrame};
 use borelli_core::model::{Data, JointId};
 use borelli_core::spatial::Vec3;
-use borelli_core::statics::{joint_loads, ExternalLoad, LoadFrame};
+use borelli_core::statics::joint_loads;
 use nalgebra::{DMatrix, DVector};
 
 const SEEDS: u64 = 40;

@@ -12,12 +12,12 @@ use borelli_core::dynamics::{
     DormandPrinceSettings, Drive, ForwardDynamics, Inputs, Integrator, IntegratorWorkspace,
     LimitSprings, MuscleDrive, Rk4Settings, WORK_STATES,
 };
+use borelli_core::loads::ExternalLoad;
 use borelli_core::models::notesbook_arm::{
     biceps_parameters, notesbook_elbow, triceps_parameters, NotesbookSubject,
 };
 use borelli_core::muscle::{CurveSet, Excitation, HillTypeMuscle, TendonModel};
 use borelli_core::spatial::Vec3;
-use borelli_core::statics::ExternalLoad;
 
 fn integrators() -> [Integrator; 2] {
     [

@@ -3,6 +3,7 @@
 //! and a load beyond the muscles' capacity is reported with the equation that cannot be met.
 
 use borelli_core::kinematics::forward_kinematics;
+use borelli_core::loads::ExternalLoad;
 use borelli_core::model::{
     BodySpec, CoordinateSpec, Data, JointKind, JointSpec, Model, ModelBuilder, MuscleCapacity,
     MuscleSpec, PointKind, PointSpec,

@@ -5,6 +5,7 @@
 mod common;
 
 use borelli_core::kinematics::{centre_of_mass_position, forward_kinematics, point_jacobian};
+use borelli_core::loads::{ExternalLoad, LoadFrame};
 use borelli_core::model::{Data, JointKind, Model, MuscleId};
 use borelli_core::spatial::Vec3;
 use borelli_core::statics::*;

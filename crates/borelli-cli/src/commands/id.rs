@@ -9,12 +9,12 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use borelli_core::dynamics::{dynamic_muscle_forces, joint_wrench, rnea};
 use borelli_core::kinematics::forward_kinematics;
+use borelli_core::loads::{ExternalLoad, Wrench};
 use borelli_core::model::{Coordinate, Data, JointId, Model, MuscleId};
 use borelli_core::motion::TrajectorySpec;
 use borelli_core::spatial::Vec3;
 use borelli_core::statics::{
-    ContractionType, EquilibriumOptions, ExternalLoad, MuscleForceMethod, MuscleForceSolution,
-    StaticsIssue, Wrench,
+    ContractionType, EquilibriumOptions, MuscleForceMethod, MuscleForceSolution, StaticsIssue,
 };
 use clap::{Args, ValueEnum};
 use serde_json::{json, Map, Value};

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use borelli_core::kinematics::{forward_kinematics, moment_arms, muscle_angle};
+use borelli_core::loads::{ExternalLoad, LoadFrame, Wrench};
 use borelli_core::model::{CoordinateId, Data, JointId, Model, MuscleId};
 use borelli_core::models::notesbook_arm::NotesbookSubject;
 use borelli_core::motion::{CoordinateRange, JointTrajectory, ProfileKind, TrajectorySpec};
@@ -14,8 +15,8 @@ use borelli_core::notesbook::arm_statics;
 use borelli_core::spatial::Vec3;
 use borelli_core::statics::{
     equilibrium, joint_loads, muscle_capacity, pseudostatics, solve_muscle_forces, ContractionType,
-    EquilibriumOptions, ExternalLoad, JointLoad, LoadFrame, MuscleForceMethod, MuscleForceSolution,
-    PseudostaticsEvent, StaticsIssue, Wrench,
+    EquilibriumOptions, JointLoad, MuscleForceMethod, MuscleForceSolution, PseudostaticsEvent,
+    StaticsIssue,
 };
 use clap::{Args, ValueEnum};
 use serde_json::{json, Map, Value};

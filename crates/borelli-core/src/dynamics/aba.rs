@@ -10,9 +10,9 @@ use nalgebra::{Matrix3, Matrix6, Vector6};
 
 use super::body_forces::{any_in_ground, apply_external_loads};
 use crate::kinematics::{carrier_kinematics, check_input, CarrierPass, KinematicsError};
+use crate::loads::ExternalLoad;
 use crate::model::{Data, Model};
 use crate::spatial::{rotate_symmetric, skew, Force, Motion, SpatialInertia, Transform, Vec3};
-use crate::statics::ExternalLoad;
 
 fn motion6(m: &Motion) -> Vector6<f64> {
     Vector6::new(

@@ -1,11 +1,11 @@
-//! External forces on bodies for the dynamics algorithms, and the d'Alembert inertial loads that turn
-//! a dynamic problem into a static one for the muscle-force methods (NotesBook §6.2).
+//! External loads as body forces for the dynamics algorithms: each load moved to its body's
+//! frame, and onto the body that carries it when it is welded to another.
 
 use crate::kinematics::check_input;
 use crate::kinematics::KinematicsError;
-use crate::model::{BodyId, Data, Model};
-use crate::spatial::{Force, Vec3};
-use crate::statics::{ExternalLoad, LoadFrame};
+use crate::loads::{ExternalLoad, LoadFrame};
+use crate::model::{Data, Model};
+use crate::spatial::Force;
 
 /// Whether any load is given in ground axes, so that the carriers' poses in ground are needed.
 pub(crate) fn any_in_ground(loads: &[ExternalLoad]) -> bool {
@@ -92,28 +92,4 @@ pub(crate) fn external_power(model: &Model, data: &Data) -> f64 {
             data.body_velocity[i].dot(&data.external_force[i])
         })
         .sum()
-}
-
-/// The d'Alembert inertial load of every body, `−(I a + v ×* I v)`, as body-axes loads at the body
-/// origins, for the pose, twists and accelerations of the last
-/// [`crate::kinematics::forward_kinematics_acceleration`] call. Added to the external loads of the
-/// static equilibrium equations they give the dynamic equations of motion (Newton–Euler).
-pub fn inertial_loads(model: &Model, data: &Data) -> Vec<ExternalLoad> {
-    (1..model.bodies().len())
-        .filter(|&i| model.bodies()[i].mass > 0.0 || model.bodies()[i].inertia.abs().max() > 0.0)
-        .map(|i| {
-            let inertia = model.spatial_inertia(BodyId(i));
-            let v = data.body_velocity(BodyId(i));
-            let a = data.body_acceleration(BodyId(i));
-            let f = inertia.apply(&a) + v.cross_force(&inertia.apply(&v));
-            ExternalLoad {
-                label: format!("inertia of {}", model.bodies()[i].name),
-                body: BodyId(i),
-                point: Vec3::zeros(),
-                force: -f.linear,
-                torque: -f.angular,
-                frame: LoadFrame::Body,
-            }
-        })
-        .collect()
 }

@@ -14,7 +14,6 @@ mod rnea;
 mod simulate;
 
 pub use aba::aba;
-pub use body_forces::inertial_loads;
 pub use crba::crba;
 pub use energy::{kinetic_energy, potential_energy};
 pub use integrate::{

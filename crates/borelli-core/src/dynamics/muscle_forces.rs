@@ -3,12 +3,12 @@
 //! every analysed joint's subtree into the statics equilibrium equations, which the statics
 //! muscle-force methods then solve.
 
-use super::inertial_loads;
 use crate::kinematics::forward_kinematics_acceleration;
+use crate::loads::{inertial_loads, ExternalLoad};
 use crate::model::{Data, Model};
 use crate::statics::{
-    equilibrium, solve_muscle_forces, ContractionType, EquilibriumOptions, ExternalLoad,
-    MuscleForceMethod, MuscleForceSolution, StaticsError,
+    equilibrium, solve_muscle_forces, ContractionType, EquilibriumOptions, MuscleForceMethod,
+    MuscleForceSolution, StaticsError,
 };
 
 /// Muscle tensions and joint reactions that produce accelerations `a` at `(q, v)` under gravity and

@@ -9,10 +9,9 @@
 
 use super::body_forces::{any_in_ground, apply_external_loads};
 use crate::kinematics::{carrier_kinematics, CarrierPass, KinematicsError};
+use crate::loads::{ExternalLoad, Wrench};
 use crate::model::{BodyId, Data, JointId, Model};
 use crate::spatial::{Force, Motion, Transform};
-use crate::statics::ExternalLoad;
-use crate::statics::Wrench;
 
 /// Generalized forces τ (len nv; N·m or N) that produce accelerations `a` at `(q, v)` under gravity
 /// and `loads`; `q` len nq, `v` and `a` len nv. Every joint's transmitted force is left in `data`

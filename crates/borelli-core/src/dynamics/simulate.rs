@@ -39,13 +39,13 @@ use super::{aba, crba, kinetic_energy, potential_energy, rnea};
 use crate::kinematics::{
     forward_kinematics, forward_kinematics_velocity, moment_arms, muscle_length, KinematicsError,
 };
+use crate::loads::ExternalLoad;
 use crate::model::{CoordinateKind, Data, Model, MuscleId};
 use crate::muscle::{
     compliant_fibre_velocity, compliant_tendon_equilibrium, ActivationDynamics, Excitation,
     HillTypeMuscle, MuscleTendonEquilibrium, TendonModel,
 };
 use crate::spatial::{Force, Vec3};
-use crate::statics::ExternalLoad;
 
 /// Joint limits as one-sided spring–dampers beyond each unlocked coordinate's range (OpenSim's
 /// `CoordinateLimitForce` in its simplest form): below the minimum, with penetration `δ = q_min − q`,

@@ -5,14 +5,15 @@
 use super::arm_statics::{antagonist_pretension, elbow_motion, load, ELBOW_MOTION_DEG};
 use super::{Example, Quantity};
 use crate::dynamics::{dynamic_muscle_forces_over_motion, matrix_form};
+use crate::loads::{ExternalLoad, LoadFrame};
 use crate::model::{Data, MuscleId};
 use crate::models::notesbook_arm::{notesbook_elbow, NotesbookSubject};
 use crate::models::two_link::{two_link, TwoLinkParameters};
 use crate::motion::MotionProfile;
 use crate::spatial::Vec3;
 use crate::statics::{
-    pseudostatics, ContractionType, EquilibriumOptions, ExternalLoad, LoadFrame, MuscleForceMethod,
-    Pseudostatics, PseudostaticsEvent, StaticsError,
+    pseudostatics, ContractionType, EquilibriumOptions, MuscleForceMethod, Pseudostatics,
+    PseudostaticsEvent, StaticsError,
 };
 
 /// Duration of the §6.2 fast motion, s.

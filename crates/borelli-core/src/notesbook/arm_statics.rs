@@ -4,14 +4,14 @@
 
 use super::{Example, Quantity};
 use crate::kinematics::{forward_kinematics, muscle_angle};
+use crate::loads::{ExternalLoad, LoadFrame};
 use crate::model::{Data, Model, MuscleId};
 use crate::models::notesbook_arm::{notesbook_elbow, NotesbookSubject};
 use crate::motion::{JointTrajectory, ProfileKind};
 use crate::spatial::Vec3;
 use crate::statics::{
     equilibrium, pseudostatics, solve_muscle_forces, ContractionType, EquilibriumOptions,
-    ExternalLoad, LoadFrame, MuscleForceMethod, MuscleForceSolution, Pseudostatics,
-    PseudostaticsEvent, StaticsError,
+    MuscleForceMethod, MuscleForceSolution, Pseudostatics, PseudostaticsEvent, StaticsError,
 };
 
 /// The end load of §5.2, N (5 lb, downward at the hand tip).

@@ -10,6 +10,7 @@ use std::fmt::Display;
 use super::example::Header;
 use super::{Example, Quantity};
 use crate::kinematics::{forward_kinematics, moment_arms, muscle_angle, muscle_line_of_action};
+use crate::loads::{ExternalLoad, LoadFrame};
 use crate::model::{
     BodySpec, CoordinateSpec, Data, JointKind, JointSpec, Model, ModelBuilder, MuscleSpec,
     PointKind, PointSpec,
@@ -21,7 +22,7 @@ use crate::spatial::{Mat3, Transform, Vec3};
 use crate::statics::{
     centre_of_gravity, centre_of_gravity_from_weights, classify_lever, equilibrium, impending_pull,
     joint_loads, optimal_pull, solve_muscle_forces, surface_force, ContractionType,
-    EquilibriumOptions, ExternalLoad, LoadFrame, LoadPoint, MuscleForceMethod, MuscleForceSolution,
+    EquilibriumOptions, LoadPoint, MuscleForceMethod, MuscleForceSolution,
 };
 
 /// The §5.1 worked examples, in book order. An example whose computation fails (a library

@@ -14,7 +14,8 @@ use std::ops::Range;
 
 use nalgebra::{DMatrix, DVector};
 
-use super::{ExternalLoad, StaticsError, Wrench};
+use super::StaticsError;
+use crate::loads::{ExternalLoad, Wrench};
 use crate::model::{BodyId, Data, JointId, Model, MuscleId};
 use crate::spatial::Vec3;
 

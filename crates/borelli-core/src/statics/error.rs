@@ -1,4 +1,5 @@
 use crate::kinematics::KinematicsError;
+use crate::loads::LoadError;
 
 /// Why a statics computation could not run. Numerical trouble that still has an answer (a singular
 /// pose, a negative tension, an unmet joint torque) is reported in the solution, not here.
@@ -21,6 +22,9 @@ pub enum StaticsError {
     /// The method cannot be applied to this problem.
     #[error("{0}")]
     Unsupported(String),
+    /// A load that cannot be used (an unknown point, a non-finite force).
+    #[error(transparent)]
+    Load(#[from] LoadError),
     /// Kinematics failed (wrong sizes, non-finite coordinates).
     #[error(transparent)]
     Kinematics(#[from] KinematicsError),

@@ -2,7 +2,8 @@
 //! no muscles: every joint's actuator supplies the generalized force along its coordinates and the
 //! structure the rest (the static backward pass of Newton–Euler, Featherstone 2008 §5.3 with q̇ = q̈ = 0).
 
-use super::{equilibrium, Equilibrium, EquilibriumOptions, ExternalLoad, StaticsError, Wrench};
+use super::{equilibrium, Equilibrium, EquilibriumOptions, StaticsError};
+use crate::loads::{ExternalLoad, Wrench};
 use crate::model::{CoordinateId, Data, JointId, Model};
 use crate::spatial::Vec3;
 

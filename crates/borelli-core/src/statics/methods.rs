@@ -18,7 +18,8 @@ use super::capacity::{muscle_capacity, ContractionType};
 use super::solvers::{
     nnls, static_optimization, NnlsWorkspace, StaticOptimizationError, StaticOptimizationSettings,
 };
-use super::{Equilibrium, StaticsError, Wrench};
+use super::{Equilibrium, StaticsError};
+use crate::loads::Wrench;
 use crate::model::{JointId, Model, MuscleId};
 use crate::spatial::Vec3;
 

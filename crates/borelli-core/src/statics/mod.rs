@@ -9,11 +9,9 @@ mod error;
 mod friction;
 mod joint_loads;
 mod lever;
-mod loads;
 mod methods;
 pub(crate) mod pseudostatics;
 pub mod solvers;
-mod wrench;
 
 pub use capacity::{muscle_capacity, ContractionType, SPECIFIC_TENSION_N_PER_CM2};
 pub use centre_of_gravity::{centre_of_gravity, centre_of_gravity_from_weights};
@@ -22,9 +20,7 @@ pub use error::StaticsError;
 pub use friction::{impending_pull, optimal_pull, surface_force, ImpendingPull, SurfaceForce};
 pub use joint_loads::{joint_loads, JointLoad};
 pub use lever::{classify_lever, lever_from_positions, Lever, LeverClass, LoadPoint};
-pub use loads::{ExternalLoad, LoadFrame};
 pub use methods::{
     solve_muscle_forces, JointReaction, MuscleForceMethod, MuscleForceSolution, StaticsIssue,
 };
 pub use pseudostatics::{pseudostatics, Pseudostatics, PseudostaticsEvent, PseudostaticsSample};
-pub use wrench::Wrench;

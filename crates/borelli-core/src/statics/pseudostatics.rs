@@ -4,10 +4,11 @@
 //! where the pose is singular — each located between samples by bisection in time.
 
 use super::{
-    equilibrium, solve_muscle_forces, ContractionType, EquilibriumOptions, ExternalLoad,
-    MuscleForceMethod, MuscleForceSolution, StaticsError, StaticsIssue,
+    equilibrium, solve_muscle_forces, ContractionType, EquilibriumOptions, MuscleForceMethod,
+    MuscleForceSolution, StaticsError, StaticsIssue,
 };
 use crate::kinematics::{forward_kinematics, forward_kinematics_acceleration};
+use crate::loads::ExternalLoad;
 use crate::model::{Data, Model, MuscleId};
 use crate::motion::JointTrajectory;
 
@@ -110,7 +111,7 @@ pub(crate) fn over_motion(
         let eq = if inertia {
             forward_kinematics_acceleration(model, &mut data, &q, &v, &a)?;
             let mut all = loads.to_vec();
-            all.extend(crate::dynamics::inertial_loads(model, &data));
+            all.extend(crate::loads::inertial_loads(model, &data));
             equilibrium(model, &data, &all, options)?
         } else {
             forward_kinematics(model, &mut data, &q)?;

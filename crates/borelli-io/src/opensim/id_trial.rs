@@ -9,12 +9,12 @@ use std::path::{Path, PathBuf};
 
 use borelli_core::dynamics::rnea;
 use borelli_core::kinematics::{forward_kinematics, KinematicsError};
+use borelli_core::loads::{ExternalLoad, LoadFrame};
 use borelli_core::model::{BodyId, Data};
 use borelli_core::motion::{
     butterworth_lowpass, pad_mirrored, MotionError, QuinticKnots, QuinticSpline,
 };
 use borelli_core::spatial::Vec3;
-use borelli_core::statics::{ExternalLoad, LoadFrame};
 
 use super::error::{OpenSimFileError, TableError};
 use super::external_loads::{read_external_loads_file, AppliedForce, LoadData};

@@ -1,4 +1,4 @@
-use super::StaticsError;
+use super::LoadError;
 use crate::model::{BodyId, Data, Model};
 use crate::spatial::Vec3;
 
@@ -36,11 +36,10 @@ pub struct ExternalLoad {
 
 impl ExternalLoad {
     /// A force in ground axes at a named point of the model (`hand_tip`).
-    pub fn at_point(model: &Model, point: &str, force: Vec3) -> Result<Self, StaticsError> {
+    pub fn at_point(model: &Model, point: &str, force: Vec3) -> Result<Self, LoadError> {
         let id = model
             .point_id(point)
-            .ok_or_else(|| StaticsError::UnknownName {
-                kind: "point",
+            .ok_or_else(|| LoadError::UnknownPoint {
                 name: point.into(),
                 known: model
                     .points()
@@ -63,7 +62,7 @@ impl ExternalLoad {
     }
 
     /// Rejects non-finite values.
-    pub fn check(&self) -> Result<(), StaticsError> {
+    pub fn check(&self) -> Result<(), LoadError> {
         if self
             .point
             .iter()
@@ -71,8 +70,8 @@ impl ExternalLoad {
             .chain(self.torque.iter())
             .any(|v| !v.is_finite())
         {
-            return Err(StaticsError::BadInput {
-                what: format!("{}: force, torque and point must be finite", self.label),
+            return Err(LoadError::NotFinite {
+                label: self.label.clone(),
             });
         }
         Ok(())
