@@ -171,3 +171,67 @@ fn the_elbow_is_singular_at_full_extension_and_says_so() {
     );
     assert!(!sol.is_physical());
 }
+
+/// A load that grows over the motion, `(1 + rate · t) · 22.24 N` down at the hand tip.
+struct GrowingLoad {
+    /// Growth per second, 1/s; 0 for a load that does not grow.
+    rate: f64,
+}
+
+impl VaryingLoads for GrowingLoad {
+    fn needs_accelerations(&self) -> bool {
+        false
+    }
+
+    fn add_loads(
+        &mut self,
+        time: f64,
+        model: &Model,
+        _data: &Data,
+        loads: &mut Vec<ExternalLoad>,
+    ) -> Result<(), StaticsError> {
+        let weight = 22.24 * (1.0 + self.rate * time);
+        loads.push(ExternalLoad::at_point(
+            model,
+            "hand_tip",
+            Vec3::new(0.0, -weight, 0.0),
+        )?);
+        Ok(())
+    }
+}
+
+#[test]
+fn a_load_supplied_at_each_instant_solves_as_the_same_load_fixed() {
+    use borelli_core::models::notesbook_arm::{notesbook_elbow, NotesbookSubject};
+    use borelli_core::notesbook::arm_statics::elbow_motion;
+    let model = notesbook_elbow(NotesbookSubject::AdultMale);
+    let motion = elbow_motion(&model, 10.0);
+    let method = MuscleForceMethod::Pretension {
+        antagonist_tension: 30.0,
+    };
+    let fixed = [ExternalLoad::at_point(&model, "hand_tip", Vec3::new(0.0, -22.24, 0.0)).unwrap()];
+    let options = EquilibriumOptions::default();
+    let iso = ContractionType::Isometric;
+    let run = |loads: &[ExternalLoad], varying: Option<&mut dyn VaryingLoads>| {
+        pseudostatics(&model, &motion, 21, loads, varying, &method, &options, iso).unwrap()
+    };
+    let constant = run(&[], Some(&mut GrowingLoad { rate: 0.0 }));
+    assert_eq!(constant, run(&fixed, None));
+    assert!(!constant.events.is_empty(), "the pre-tension roles switch");
+
+    // A growing load: every sample is the static solution under the load of its instant.
+    let growing = run(&[], Some(&mut GrowingLoad { rate: 0.1 }));
+    let mut data = Data::new(&model);
+    for s in &growing.samples {
+        forward_kinematics(&model, &mut data, &s.q).unwrap();
+        let load = Vec3::new(0.0, -22.24 * (1.0 + 0.1 * s.time), 0.0);
+        let loads = [ExternalLoad::at_point(&model, "hand_tip", load).unwrap()];
+        let eq = equilibrium(&model, &data, &loads, &options).unwrap();
+        assert_eq!(
+            s.solution,
+            solve_muscle_forces(&model, &eq, &method, iso).unwrap(),
+            "t = {} s",
+            s.time
+        );
+    }
+}

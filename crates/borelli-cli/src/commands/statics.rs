@@ -1007,6 +1007,7 @@ fn history(problem: &Problem, trajectory: &JointTrajectory, samples: usize) -> R
                 trajectory,
                 samples,
                 &problem.loads,
+                None,
                 method,
                 &problem.options,
                 problem.contraction,

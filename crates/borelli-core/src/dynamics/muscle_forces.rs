@@ -6,9 +6,10 @@
 use crate::kinematics::forward_kinematics_acceleration;
 use crate::loads::{inertial_loads, ExternalLoad};
 use crate::model::{Data, Model};
+use crate::motion::JointTrajectory;
 use crate::statics::{
-    equilibrium, solve_muscle_forces, ContractionType, EquilibriumOptions, MuscleForceMethod,
-    MuscleForceSolution, StaticsError,
+    equilibrium, pseudostatics, solve_muscle_forces, ContractionType, EquilibriumOptions,
+    MuscleForceMethod, MuscleForceSolution, Pseudostatics, StaticsError, VaryingLoads,
 };
 
 /// Muscle tensions and joint reactions that produce accelerations `a` at `(q, v)` under gravity and
@@ -34,25 +35,46 @@ pub fn dynamic_muscle_forces(
 
 /// Muscle tensions from the inverse dynamics of a whole motion: [`dynamic_muscle_forces`] at
 /// `samples` evenly spaced instants of `trajectory` (its velocities and accelerations included), with
-/// the same events as [`crate::statics::pseudostatics`] located between samples.
+/// the same events as [`crate::statics::pseudostatics`] located between samples: pseudostatics with
+/// the motion's inertial loads added at every instant.
 #[allow(clippy::too_many_arguments)]
 pub fn dynamic_muscle_forces_over_motion(
     model: &Model,
-    trajectory: &crate::motion::JointTrajectory,
+    trajectory: &JointTrajectory,
     samples: usize,
     loads: &[ExternalLoad],
     method: &MuscleForceMethod,
     options: &EquilibriumOptions,
     contraction: ContractionType,
-) -> Result<crate::statics::Pseudostatics, StaticsError> {
-    crate::statics::pseudostatics::over_motion(
+) -> Result<Pseudostatics, StaticsError> {
+    pseudostatics(
         model,
         trajectory,
         samples,
         loads,
+        Some(&mut InertialLoads),
         method,
         options,
         contraction,
-        true,
     )
+}
+
+/// The d'Alembert inertial loads of the motion at each instant, after the fixed loads.
+struct InertialLoads;
+
+impl VaryingLoads for InertialLoads {
+    fn needs_accelerations(&self) -> bool {
+        true
+    }
+
+    fn add_loads(
+        &mut self,
+        _time: f64,
+        model: &Model,
+        data: &Data,
+        loads: &mut Vec<ExternalLoad>,
+    ) -> Result<(), StaticsError> {
+        loads.extend(inertial_loads(model, data));
+        Ok(())
+    }
 }

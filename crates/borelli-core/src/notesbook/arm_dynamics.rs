@@ -293,6 +293,7 @@ pub fn elbow_dynamics() -> Example {
             &elbow_motion(&model, 10.0),
             201,
             &[load(&model)],
+            None,
             &MuscleForceMethod::Single { muscle: BICEPS },
             &EquilibriumOptions::default(),
             ContractionType::Isometric,

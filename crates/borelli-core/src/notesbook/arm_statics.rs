@@ -86,6 +86,7 @@ pub fn elbow_pseudostatics(
         &elbow_motion(&model, ELBOW_MOTION_DURATION),
         samples,
         &[load(&model)],
+        None,
         method,
         &EquilibriumOptions::default(),
         ContractionType::Isometric,

@@ -10,7 +10,7 @@ mod friction;
 mod joint_loads;
 mod lever;
 mod methods;
-pub(crate) mod pseudostatics;
+mod pseudostatics;
 pub mod solvers;
 
 pub use capacity::{muscle_capacity, ContractionType, SPECIFIC_TENSION_N_PER_CM2};
@@ -23,4 +23,6 @@ pub use lever::{classify_lever, lever_from_positions, Lever, LeverClass, LoadPoi
 pub use methods::{
     solve_muscle_forces, JointReaction, MuscleForceMethod, MuscleForceSolution, StaticsIssue,
 };
-pub use pseudostatics::{pseudostatics, Pseudostatics, PseudostaticsEvent, PseudostaticsSample};
+pub use pseudostatics::{
+    pseudostatics, Pseudostatics, PseudostaticsEvent, PseudostaticsSample, VaryingLoads,
+};

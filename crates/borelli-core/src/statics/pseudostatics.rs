@@ -1,5 +1,6 @@
 //! Pseudostatics over a motion (NotesBook §5.2): static equilibrium at every sample of a trajectory
-//! whose velocities and accelerations are small enough to ignore, with the events a user must see —
+//! whose velocities and accelerations are small enough to ignore, under fixed loads and loads that
+//! vary over the motion ([`VaryingLoads`]), with the events a user must see —
 //! where a muscle would have to push, where the pre-tension method swaps agonist and antagonist, and
 //! where the pose is singular — each located between samples by bisection in time.
 
@@ -58,41 +59,42 @@ pub struct Pseudostatics {
 /// Bisection steps that place an event between two samples (2⁻⁴⁰ of the sample interval).
 const BISECTIONS: usize = 40;
 
+/// Loads that join the fixed ones at each instant of a motion: a force plate's reaction read at
+/// that time, a push that grows, or the d'Alembert inertial loads of the motion
+/// ([`crate::loads::inertial_loads`]), which turn pseudostatics into inverse dynamics.
+pub trait VaryingLoads {
+    /// Whether the loads read the bodies' twists and accelerations
+    /// ([`Data::body_velocity`], [`Data::body_acceleration`]): each instant's forward kinematics then
+    /// includes the trajectory's velocities and accelerations; otherwise only poses are computed.
+    fn needs_accelerations(&self) -> bool;
+
+    /// Appends the loads acting at `time` (s) to `loads`, which already holds the fixed loads;
+    /// `data` holds the poses of that instant (and its twists and accelerations when
+    /// [`VaryingLoads::needs_accelerations`]). Their points move with their bodies, as the fixed
+    /// loads' do.
+    fn add_loads(
+        &mut self,
+        time: f64,
+        model: &Model,
+        data: &Data,
+        loads: &mut Vec<ExternalLoad>,
+    ) -> Result<(), StaticsError>;
+}
+
 /// Solves `method` at `samples` (≥ 2) evenly spaced instants of `trajectory`, with `loads` (their
-/// points move with their bodies), and locates the events.
+/// points move with their bodies) and, when given, the `varying` loads of each instant after them,
+/// and locates the events. Each event is located by re-solving between samples, so `varying` is
+/// asked for the loads of those instants too.
+#[allow(clippy::too_many_arguments)]
 pub fn pseudostatics(
     model: &Model,
     trajectory: &JointTrajectory,
     samples: usize,
     loads: &[ExternalLoad],
+    mut varying: Option<&mut dyn VaryingLoads>,
     method: &MuscleForceMethod,
     options: &EquilibriumOptions,
     contraction: ContractionType,
-) -> Result<Pseudostatics, StaticsError> {
-    over_motion(
-        model,
-        trajectory,
-        samples,
-        loads,
-        method,
-        options,
-        contraction,
-        false,
-    )
-}
-
-/// [`pseudostatics`], or with `inertia` the inverse dynamics of the motion: the d'Alembert inertial
-/// loads of the trajectory's velocities and accelerations join the loads at every instant.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn over_motion(
-    model: &Model,
-    trajectory: &JointTrajectory,
-    samples: usize,
-    loads: &[ExternalLoad],
-    method: &MuscleForceMethod,
-    options: &EquilibriumOptions,
-    contraction: ContractionType,
-    inertia: bool,
 ) -> Result<Pseudostatics, StaticsError> {
     if samples < 2 {
         return Err(StaticsError::BadInput {
@@ -101,6 +103,7 @@ pub(crate) fn over_motion(
     }
     let mut data = Data::new(model);
     let (mut v, mut a) = (vec![0.0; model.nv()], vec![0.0; model.nv()]);
+    let mut all = Vec::new();
     let mut solve_at = |t: f64| -> Result<(Vec<f64>, MuscleForceSolution), StaticsError> {
         let mut q = vec![0.0; model.nq()];
         trajectory
@@ -108,14 +111,22 @@ pub(crate) fn over_motion(
             .map_err(|e| StaticsError::BadInput {
                 what: e.to_string(),
             })?;
-        let eq = if inertia {
-            forward_kinematics_acceleration(model, &mut data, &q, &v, &a)?;
-            let mut all = loads.to_vec();
-            all.extend(crate::loads::inertial_loads(model, &data));
-            equilibrium(model, &data, &all, options)?
-        } else {
-            forward_kinematics(model, &mut data, &q)?;
-            equilibrium(model, &data, loads, options)?
+        let eq = match varying.as_deref_mut() {
+            None => {
+                forward_kinematics(model, &mut data, &q)?;
+                equilibrium(model, &data, loads, options)?
+            }
+            Some(varying) => {
+                if varying.needs_accelerations() {
+                    forward_kinematics_acceleration(model, &mut data, &q, &v, &a)?;
+                } else {
+                    forward_kinematics(model, &mut data, &q)?;
+                }
+                all.clear();
+                all.extend_from_slice(loads);
+                varying.add_loads(t, model, &data, &mut all)?;
+                equilibrium(model, &data, &all, options)?
+            }
         };
         Ok((q, solve_muscle_forces(model, &eq, method, contraction)?))
     };
