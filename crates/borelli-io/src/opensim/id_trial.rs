@@ -7,10 +7,10 @@
 
 use borelli_core::dynamics::rnea;
 use borelli_core::kinematics::{forward_kinematics, KinematicsError};
+use borelli_core::loads::{ExternalLoad, LoadFrame};
 use borelli_core::model::{BodyId, Data};
 use borelli_core::motion::{MeasuredColumn, MeasuredMotion, MeasuredMotionSettings, MotionError};
 use borelli_core::spatial::Vec3;
-use borelli_core::statics::{ExternalLoad, LoadFrame};
 
 use super::error::{OpenSimFileError, TableError};
 use super::external_loads::{AppliedForce, LoadData};
