@@ -8,6 +8,7 @@ use super::model::{
     PointId, PointKind, WrapObjectId,
 };
 use super::wrap::{PathWrap, Quadrant, WrapMethod, WrapObject, WrapShape, MAX_PATH_WRAPS};
+use crate::muscle::MusclePhysiology;
 use crate::spatial::{Mat3, Transform, Vec3};
 
 /// Name of the fixed root body every model has.
@@ -193,6 +194,8 @@ pub struct MuscleSpec {
     pub wraps: Vec<PathWrapSpec>,
     /// How much force the muscle can make.
     pub capacity: MuscleCapacity,
+    /// Its Hill-type parameters, curves, tendon and activation, checked when the model is built.
+    pub physiology: Option<MusclePhysiology>,
 }
 
 impl MuscleSpec {
@@ -209,6 +212,7 @@ impl MuscleSpec {
             path,
             wraps: Vec::new(),
             capacity: MuscleCapacity::default(),
+            physiology: None,
         }
     }
 
@@ -221,6 +225,12 @@ impl MuscleSpec {
     /// The same muscle with its capacity data.
     pub fn with_capacity(mut self, capacity: MuscleCapacity) -> Self {
         self.capacity = capacity;
+        self
+    }
+
+    /// The same muscle with its physiology.
+    pub fn with_physiology(mut self, physiology: MusclePhysiology) -> Self {
+        self.physiology = Some(physiology);
         self
     }
 }
@@ -571,12 +581,21 @@ impl ModelBuilder {
                 });
             }
             validate_capacity(&m.name, &m.capacity)?;
+            if let Some(physiology) = &m.physiology {
+                physiology
+                    .validate()
+                    .map_err(|reason| ModelError::BadPhysiology {
+                        muscle: m.name.clone(),
+                        reason,
+                    })?;
+            }
             let wraps = path_wraps(m, &wrap_index)?;
             muscles.push(Muscle {
                 name: m.name.clone(),
                 path,
                 wraps,
                 capacity: m.capacity,
+                physiology: m.physiology,
             });
         }
         if !finite3(&self.gravity) {
@@ -1097,6 +1116,67 @@ mod tests {
         );
         let err = b.build().unwrap_err();
         assert!(err.to_string().contains("coordinate 'c'"), "{err}");
+    }
+
+    /// A hinge with a muscle from ground to the link carrying `physiology`.
+    fn hinge_with_muscle(physiology: MusclePhysiology) -> Result<Model, ModelError> {
+        let mut b = ModelBuilder::new("hinge");
+        b.add_body(BodySpec {
+            name: "link".into(),
+            mass: 1.0,
+            centre_of_mass: Vec3::zeros(),
+            inertia: Mat3::identity(),
+        });
+        b.add_joint(JointSpec::new(
+            "hinge",
+            JointKind::Revolute { axis: Vec3::z() },
+            GROUND,
+            "link",
+        ));
+        for (name, body, x) in [("origin", GROUND, 0.0), ("insertion", "link", 0.3)] {
+            b.add_point(PointSpec {
+                name: name.into(),
+                body: body.into(),
+                location: Vec3::new(x, 0.1, 0.0),
+                kind: PointKind::MuscleAttachment,
+            });
+        }
+        b.add_muscle(
+            MuscleSpec::new("flexor", vec!["origin".into(), "insertion".into()])
+                .with_physiology(physiology),
+        );
+        b.build()
+    }
+
+    #[test]
+    fn a_muscle_keeps_its_physiology_and_a_bad_parameter_is_an_error_naming_it() {
+        use crate::muscle::{ActivationDynamics, CurveSet, MuscleTendonParameters, TendonModel};
+        let physiology = MusclePhysiology {
+            parameters: MuscleTendonParameters {
+                max_isometric_force: 800.0,
+                optimal_fibre_length: 0.1,
+                tendon_slack_length: 0.2,
+                pennation_at_optimum: 0.1,
+                max_contraction_velocity: 10.0,
+            },
+            curves: Some(CurveSet::thelen2003()),
+            tendon: TendonModel::Rigid,
+            activation: Some(ActivationDynamics::thelen_2003_default()),
+        };
+        let model = hinge_with_muscle(physiology).unwrap();
+        let muscle = &model.muscles()[0];
+        assert_eq!(muscle.physiology, Some(physiology));
+        let unit = muscle.hill_type_muscle(CurveSet::de_groote2016()).unwrap();
+        assert_eq!(unit.curves, CurveSet::thelen2003());
+        let mut bad = physiology;
+        bad.parameters.optimal_fibre_length = 0.0;
+        let err = hinge_with_muscle(bad).unwrap_err();
+        assert!(matches!(&err, ModelError::BadPhysiology { muscle, .. } if muscle == "flexor"));
+        assert!(
+            err.to_string()
+                .starts_with("muscle 'flexor': optimal_fibre_length = 0 is outside its range"),
+            "{err}"
+        );
     }
 
     /// Ordering a deep chain used to recurse once per body and overflow the stack.

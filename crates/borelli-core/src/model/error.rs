@@ -1,3 +1,5 @@
+use crate::muscle::MuscleError;
+
 /// What is wrong with a model being built. Each variant names the item at fault.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -51,6 +53,9 @@ pub enum ModelError {
          are always active)"
     )]
     ShortPath { muscle: String, count: usize },
+    /// A muscle whose Hill-type parameters or curve parameters lie outside their ranges.
+    #[error("muscle '{muscle}': {reason}")]
+    BadPhysiology { muscle: String, reason: MuscleError },
     /// A coordinate coupler naming an unknown or unsuitable coordinate, or a bad function.
     #[error("coordinate coupler '{coupler}': {what}")]
     BadCoupler { coupler: String, what: String },

@@ -4,6 +4,7 @@ use std::ops::Range;
 use super::joint::{
     quaternion_exp, quaternion_log, quaternion_multiply, se3_left_jacobian, Element, JointKind,
 };
+use crate::muscle::{CurveSet, HillTypeMuscle, MusclePhysiology};
 use crate::spatial::{Mat3, Transform, Vec3};
 
 macro_rules! typed_id {
@@ -216,6 +217,17 @@ pub struct Muscle {
     pub wraps: Vec<super::PathWrap>,
     /// How much force the muscle can make.
     pub capacity: MuscleCapacity,
+    /// Its Hill-type parameters, curves, tendon and activation dynamics, when the source gives
+    /// them; `None` for a muscle described by its path and capacity only.
+    pub physiology: Option<MusclePhysiology>,
+}
+
+impl Muscle {
+    /// The muscle's Hill-type unit ([`MusclePhysiology::hill_type_muscle`]: its own curves, or
+    /// `fallback` when its source's curves are not Borelli's); `None` without a physiology.
+    pub fn hill_type_muscle(&self, fallback: CurveSet) -> Option<HillTypeMuscle> {
+        self.physiology.map(|p| p.hill_type_muscle(fallback))
+    }
 }
 
 /// What sets a muscle's force capacity (NotesBook §3.2): its physiological cross-sectional area,

@@ -1,7 +1,8 @@
 //! Muscle physiology (NotesBook chapter 3): Hill-type muscle–tendon units (Zajac 1989, *Crit Rev
 //! Biomed Eng* 17:359) — Hill's force–velocity equation and muscle power, published normalized curve
 //! sets, the five muscle–tendon parameters, pennation with constant fibre thickness, muscle–tendon
-//! equilibrium with a rigid or a compliant tendon, muscle moments about a joint — and activation:
+//! equilibrium with a rigid or a compliant tendon, muscle moments about a joint, the physiology a
+//! model's muscle carries (parameters, curves, tendon, activation) — and activation:
 //! excitation-to-activation dynamics with an electromechanical delay, the motor-unit twitch and its
 //! summation into tetanus, and motor-unit recruitment by the size principle.
 //!
@@ -18,6 +19,7 @@ mod hill;
 mod moment;
 mod parameters;
 pub mod pennation;
+mod physiology;
 mod recruitment;
 mod twitch;
 
@@ -38,6 +40,7 @@ pub use hill::{
 };
 pub use moment::{joint_moment, sample_muscle_moment, MomentSample};
 pub use parameters::{fibre_force_from_pcsa, MuscleTendonParameters};
+pub use physiology::MusclePhysiology;
 pub use recruitment::{MotorUnit, MotorUnitPool, MotorUnitPoolSettings};
 pub use twitch::{
     summation_gain, ForceSample, SteadyState, StimulusTrain, Twitch, FAST_TWITCH_CONTRACTION_TIME,

@@ -58,7 +58,8 @@ impl ContractionType {
 /// use borelli_core::model::{Muscle, MuscleCapacity};
 /// use borelli_core::statics::{muscle_capacity, ContractionType};
 /// // NotesBook §3.2: 90 N/cm² at 10 cm² gives 900 N.
-/// let m = Muscle { name: "m".into(), path: vec![], wraps: vec![], capacity: MuscleCapacity { pcsa: Some(10e-4), max_isometric_force: None, pennation_angle: 0.0 } };
+/// let m = Muscle { name: "m".into(), path: vec![], wraps: vec![], physiology: None,
+///     capacity: MuscleCapacity { pcsa: Some(10e-4), max_isometric_force: None, pennation_angle: 0.0 } };
 /// let [lo, _] = muscle_capacity(&m, ContractionType::Maximal).unwrap();
 /// assert!((lo - 900.0).abs() < 1e-9);
 /// ```
