@@ -6,12 +6,9 @@ use std::path::Path;
 use anyhow::{bail, Result};
 use borelli_core::anatomy::Sex;
 use borelli_core::model::{Model, PointId, PointKind};
-use borelli_core::models::notesbook_arm::{
-    muscle_parameters, notesbook_arm, notesbook_elbow, NotesbookSubject,
-};
+use borelli_core::models::notesbook_arm::{notesbook_arm, notesbook_elbow, NotesbookSubject};
 use borelli_core::models::two_link::{two_link, TwoLinkParameters};
 use borelli_core::models::whole_body::whole_body;
-use borelli_core::muscle::MuscleTendonParameters;
 use borelli_io::model_file::read_model_file;
 use borelli_io::opensim::read_osim_file;
 use borelli_io::urdf::{read_urdf_file, UrdfOptions};
@@ -72,10 +69,6 @@ pub struct ModelArgs {
     /// free-flyer: q = [x y z qx qy qz qw], nq 7, nv 6) instead of fixing it to ground [default: fixed base].
     #[arg(long)]
     pub freeflyer: bool,
-    /// The Hill-type parameters an OpenSim model's muscles carry, by muscle name, kept when the
-    /// model is loaded.
-    #[arg(skip)]
-    osim_muscles: std::cell::OnceCell<Vec<(String, MuscleTendonParameters)>>,
 }
 
 /// A subject of the NotesBook's Appendix D.
@@ -159,13 +152,6 @@ impl ModelArgs {
                 for warning in &read.warnings {
                     eprintln!("warning: {warning}");
                 }
-                let muscles = read
-                    .muscles
-                    .iter()
-                    .map(|m| (m.name.clone(), m.parameters))
-                    .collect();
-                // A second load of the same ModelArgs reads the same file: keep the first.
-                let _ = self.osim_muscles.set(muscles);
                 read.model
             }
             _ if Path::new(name).exists() || name.ends_with(".toml") => {
@@ -188,22 +174,6 @@ impl ModelArgs {
             height: None,
             mass: None,
             freeflyer: false,
-            osim_muscles: Default::default(),
-        }
-    }
-
-    /// The Hill-type parameters (F₀, l_M0, l_s, α₀, v_max) of a muscle of the model, where Borelli
-    /// has them: the NotesBook arm's and elbow's biceps and triceps ([`muscle_parameters`] of the
-    /// subject) and the muscles of a loaded OpenSim model (its file's values). `None` for every
-    /// other muscle, and for Borelli model files and URDF, which give a muscle's capacity only.
-    pub fn hill_parameters(&self, muscle: &str) -> Option<MuscleTendonParameters> {
-        if let Some(muscles) = self.osim_muscles.get() {
-            return muscles.iter().find(|(n, _)| n == muscle).map(|(_, p)| *p);
-        }
-        let subject = self.subject.unwrap_or(Subject::Male).notesbook();
-        match (self.model.as_str(), muscle) {
-            ("notesbook-arm" | "notesbook-elbow", name) => muscle_parameters(subject, name),
-            _ => None,
         }
     }
 }

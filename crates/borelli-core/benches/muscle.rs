@@ -7,9 +7,7 @@
 
 use borelli_core::dynamics::integrate::EquationsOfMotion;
 use borelli_core::dynamics::{ForwardDynamics, Inputs, LimitSprings, MuscleDrive};
-use borelli_core::models::notesbook_arm::{
-    biceps_parameters, muscle_parameters, notesbook_elbow, NotesbookSubject,
-};
+use borelli_core::models::notesbook_arm::{biceps_parameters, notesbook_elbow, NotesbookSubject};
 use borelli_core::muscle::{
     compliant_fibre_velocity, CurveSet, Excitation, HillTypeMuscle, TendonModel,
 };
@@ -98,7 +96,7 @@ fn bench_muscle_driven_derivative(c: &mut Criterion) {
                     MuscleDrive::new(
                         model.muscle_id(&m.name).unwrap(),
                         HillTypeMuscle {
-                            parameters: muscle_parameters(subject, &m.name).unwrap(),
+                            parameters: m.physiology.unwrap().parameters,
                             curves,
                             tendon,
                         },

@@ -9,12 +9,14 @@ use std::sync::OnceLock;
 use approx::assert_relative_eq;
 use borelli_core::kinematics::{forward_kinematics, point_position};
 use borelli_core::model::{Data, PathPointKind, PointKind, Quadrant, WrapMethod, WrapShape};
-use borelli_core::muscle::{CurveSet, TendonModel};
+use borelli_core::muscle::{
+    ActivationDynamics, CurveSet, MusclePhysiology, MuscleTendonParameters, TendonModel,
+    Thelen2003Curves,
+};
 use borelli_core::spatial::Vec3;
 use borelli_io::opensim::{
     read_ik_setup_file, read_osim_file, read_osim_file_parts, read_osim_str, read_osim_str_parts,
-    read_storage_file, read_trc_file, MotionType, OpenSimFileError, OsimModel, OsimMuscleKind,
-    OsimParts,
+    read_storage_file, read_trc_file, MotionType, OpenSimFileError, OsimModel, OsimParts,
 };
 use proptest::prelude::*;
 
@@ -22,6 +24,25 @@ mod shared;
 
 fn fixture(relative: &str) -> Option<PathBuf> {
     shared::shared_file(&format!("fixtures/opensim/{relative}"))
+}
+
+/// The Thelen 2003 curve parameters arm26 and gait2354 give every muscle: `KshapeActive` 0.5,
+/// `KshapePassive` 4, `FmaxMuscleStrain` 0.6, `FmaxTendonStrain` 0.033, `Af` 0.3, `Flen` 1.8.
+const ARM26_CURVES: Thelen2003Curves = Thelen2003Curves {
+    active_shape: 0.5,
+    passive_shape: 4.0,
+    passive_strain_at_one_norm_force: 0.59999999999999998,
+    tendon_strain_at_one_norm_force: 0.033000000000000002,
+    force_velocity_curvature: 0.29999999999999999,
+    lengthening_plateau: 1.8,
+};
+
+/// The physiology of the model's muscle `name`.
+fn physiology(model: &borelli_core::model::Model, name: &str) -> MusclePhysiology {
+    let muscle = model.muscle(model.muscle_id(name).unwrap());
+    muscle
+        .physiology
+        .unwrap_or_else(|| panic!("{name} has its physiology"))
 }
 
 fn arm26() -> Option<OsimModel> {
@@ -71,23 +92,33 @@ fn arm26_has_three_bodies_two_coordinates_and_six_thelen_muscles_with_the_files_
         .all(|c| c.motion_type == MotionType::Rotational && !c.clamped));
 
     assert_eq!(model.muscles().len(), 6);
-    assert_eq!(arm.muscles.len(), 6);
-    let tri = arm.muscles.iter().find(|m| m.name == "TRIlong").unwrap();
-    assert_eq!(tri.kind, OsimMuscleKind::Thelen2003);
-    assert_relative_eq!(tri.parameters.max_isometric_force, 798.52, epsilon = 1e-9);
-    assert_relative_eq!(tri.parameters.optimal_fibre_length, 0.134, epsilon = 1e-12);
-    assert_relative_eq!(tri.parameters.tendon_slack_length, 0.143, epsilon = 1e-12);
-    assert_relative_eq!(
-        tri.parameters.pennation_at_optimum,
-        0.20943951,
-        epsilon = 1e-12
+    // TRIlong's <Thelen2003Muscle>: every value as the file writes it.
+    let tri = physiology(model, "TRIlong");
+    assert_eq!(
+        tri,
+        MusclePhysiology {
+            parameters: MuscleTendonParameters {
+                max_isometric_force: 798.51999999999998,
+                optimal_fibre_length: 0.13400000000000001,
+                tendon_slack_length: 0.14299999999999999,
+                pennation_at_optimum: 0.20943951,
+                max_contraction_velocity: 10.0,
+            },
+            curves: Some(CurveSet::Thelen2003(ARM26_CURVES)),
+            tendon: TendonModel::Compliant,
+            activation: Some(ActivationDynamics::thelen_2003(0.01, 0.040000000000000001).unwrap()),
+        }
     );
-    assert_eq!(tri.tendon, TendonModel::Compliant);
-    let Some(CurveSet::Thelen2003(curves)) = tri.curves else {
-        panic!("TRIlong has Thelen 2003 curves")
-    };
-    assert_eq!(curves.active_shape, 0.5);
-    assert_eq!(curves.lengthening_plateau, 1.8);
+    let bic = physiology(model, "BIClong").parameters;
+    assert_eq!(
+        (
+            bic.max_isometric_force,
+            bic.optimal_fibre_length,
+            bic.tendon_slack_length
+        ),
+        (624.29999999999995, 0.1157, 0.27229999999999999)
+    );
+    assert_eq!(bic.pennation_at_optimum, 0.0);
     let tri_model = &model.muscles()[model.muscle_id("TRIlong").unwrap().0];
     assert_eq!(tri_model.capacity.max_isometric_force, Some(798.52));
     assert_eq!(model.point(tri_model.path[0].point).name, "TRIlong-P1");
@@ -163,7 +194,7 @@ fn gait2354_has_23_coordinates_54_muscles_39_markers_and_weighs_72_6_kg() {
     let model = &gait.model;
     assert_eq!(model.coordinates().len(), 23);
     assert_eq!(model.muscles().len(), 54);
-    assert_eq!(gait.muscles.len(), 54);
+    assert!(model.muscles().iter().all(|m| m.physiology.is_some()));
     let markers = model
         .points()
         .iter()
@@ -186,8 +217,40 @@ fn gait2354_has_23_coordinates_54_muscles_39_markers_and_weighs_72_6_kg() {
     };
     assert_eq!(motion("knee_angle_r"), MotionType::Rotational);
     assert_eq!(motion("pelvis_tx"), MotionType::Translational);
-    let med_gas = gait.muscles.iter().find(|m| m.name == "med_gas_r").unwrap();
-    assert_eq!(med_gas.parameters.max_isometric_force, 2500.0);
+    // med_gas_r's and soleus_r's <Thelen2003Muscle>, as the file writes them.
+    let med_gas = physiology(model, "med_gas_r");
+    assert_eq!(
+        med_gas.parameters,
+        MuscleTendonParameters {
+            max_isometric_force: 2500.0,
+            optimal_fibre_length: 0.090128703356219003,
+            tendon_slack_length: 0.36051481342487601,
+            pennation_at_optimum: 0.29670596999999999,
+            max_contraction_velocity: 10.0,
+        }
+    );
+    let soleus = physiology(model, "soleus_r");
+    assert_eq!(
+        (
+            soleus.parameters.max_isometric_force,
+            soleus.parameters.optimal_fibre_length,
+            soleus.parameters.tendon_slack_length,
+            soleus.parameters.pennation_at_optimum,
+        ),
+        (4000.0, 0.05028880287293, 0.25144401436465003, 0.43633231)
+    );
+    for p in [med_gas, soleus] {
+        assert_eq!(p.curves, Some(CurveSet::Thelen2003(ARM26_CURVES)));
+        assert_eq!(p.tendon, TendonModel::Compliant);
+        let activation = p.activation.unwrap();
+        assert_eq!(
+            (
+                activation.activation_time_constant(),
+                activation.deactivation_time_constant()
+            ),
+            (0.01, 0.04)
+        );
+    }
     // Origin P1 on the femur, the conditional P2, insertion P3 on the calcaneus.
     assert_eq!(
         model.muscles()[model.muscle_id("med_gas_r").unwrap().0]
@@ -208,7 +271,7 @@ fn gait2354_read_without_its_muscles_is_the_same_skeleton() {
         read_osim_file(&path).unwrap(),
         read_osim_file_parts(&path, OsimParts::SKELETON).unwrap(),
     );
-    assert!(skeleton.muscles.is_empty() && skeleton.model.muscles().is_empty());
+    assert!(skeleton.model.muscles().is_empty());
     assert_eq!(skeleton.model.bodies(), all.model.bodies());
     assert_eq!(skeleton.model.coordinates(), all.model.coordinates());
     assert_eq!(skeleton.coordinates, all.coordinates);
@@ -258,7 +321,7 @@ fn a_model_read_without_its_muscles_still_reports_its_other_forces() {
   </objects></ForceSet>
 </Model></OpenSimDocument>"#;
     let osim = read_osim_str_parts(text, "m.osim", OsimParts::SKELETON).unwrap();
-    assert!(osim.muscles.is_empty());
+    assert!(osim.model.muscles().is_empty());
     assert_eq!(osim.unread_muscles, ["broken"]);
     assert_eq!(osim.warnings.len(), 1, "{:?}", osim.warnings);
     assert!(

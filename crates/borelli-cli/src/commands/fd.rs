@@ -244,7 +244,7 @@ fn muscle_setup(args: &FdArgs, model: &Model) -> Result<Option<MuscleSetup>> {
     let mut drives = Vec::with_capacity(model.muscles().len());
     let mut patterns = Vec::with_capacity(model.muscles().len());
     for (m, muscle) in model.muscles().iter().enumerate() {
-        let Some(parameters) = args.model.hill_parameters(&muscle.name) else {
+        let Some(parameters) = muscle.physiology.map(|p| p.parameters) else {
             bail!(
                 "muscle '{}' of model '{}' has no Hill-type parameters",
                 muscle.name,

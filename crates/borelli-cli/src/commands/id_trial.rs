@@ -32,7 +32,7 @@ pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
                     .any(|f| f.eq_ignore_ascii_case(keyword))
             };
             let osim = run.trial.osim();
-            let has_muscles = !osim.muscles.is_empty() || !osim.unread_muscles.is_empty();
+            let has_muscles = !osim.model.muscles().is_empty() || !osim.unread_muscles.is_empty();
             if has_muscles && !["All", "Muscles", "Actuators"].iter().any(|k| excluded(k)) {
                 global.note(
                     "the setup keeps the muscles (forces_to_exclude names neither Muscles, Actuators nor All); OpenSim would apply their passive forces, Borelli applies only gravity and the external loads",

@@ -13,7 +13,9 @@ use crate::model::{
     BodySpec, CoordinateSpec, JointKind, JointSpec, Model, ModelBuilder, MuscleCapacity,
     MuscleSpec, PointKind, PointSpec,
 };
-use crate::muscle::MuscleTendonParameters;
+use crate::muscle::{
+    ActivationDynamics, CurveSet, MusclePhysiology, MuscleTendonParameters, TendonModel,
+};
 use crate::spatial::{Mat3, Transform, Vec3};
 
 /// The NotesBook's two subjects.
@@ -144,16 +146,16 @@ pub fn triceps_parameters(subject: NotesbookSubject) -> MuscleTendonParameters {
     }
 }
 
-/// The Hill-type parameters of a NotesBook arm muscle by name: [`biceps_parameters`] for `biceps`,
-/// [`triceps_parameters`] for `triceps`, `None` for any other name.
-pub fn muscle_parameters(
-    subject: NotesbookSubject,
-    muscle: &str,
-) -> Option<MuscleTendonParameters> {
-    match muscle {
-        "biceps" => Some(biceps_parameters(subject)),
-        "triceps" => Some(triceps_parameters(subject)),
-        _ => None,
+/// The physiology the NotesBook arm and elbow attach to a muscle with these parameters: Thelen's
+/// (2003) curves with the paper's parameters, a rigid tendon (the book's muscles are lines of
+/// force, and a rigid tendon keeps a simulation free of the stiff fibre-length state), and Thelen
+/// 2003 activation with OpenSim's time constants (τ_act 15 ms, τ_deact 50 ms).
+pub fn notesbook_physiology(parameters: MuscleTendonParameters) -> MusclePhysiology {
+    MusclePhysiology {
+        parameters,
+        curves: Some(CurveSet::thelen2003()),
+        tendon: TendonModel::Rigid,
+        activation: Some(ActivationDynamics::thelen_2003_default()),
     }
 }
 
@@ -171,15 +173,16 @@ pub const ARM_RANGES_DEG: [[f64; 2]; 3] = [[-140.0, 90.0], [0.0, 145.0], [-70.0,
 /// Coordinate names of the arm, proximal to distal.
 pub const ARM_COORDINATES: [&str; 3] = ["shoulder_flexion", "elbow_flexion", "wrist_flexion"];
 
-/// The planar 3R arm (`notesbook-arm`): segments `upper_arm`, `forearm`, `hand`, each with its frame at
+/// The planar 3R arm, named `notesbook-arm (male)` or `notesbook-arm (female)`: segments `upper_arm`, `forearm`, `hand`, each with its frame at
 /// the proximal joint and its +X along the segment; coordinates `shoulder_flexion` (θ₁, absolute),
 /// `elbow_flexion` (θ₂) and `wrist_flexion` (θ₃, relative); points `hand_tip`, joint centres and the
-/// muscle attachments; muscles `biceps` and `triceps` from the shoulder point S.
+/// muscle attachments; muscles `biceps` and `triceps` from the shoulder point S, each with its
+/// physiology ([`biceps_parameters`], [`triceps_parameters`], [`notesbook_physiology`]).
 pub fn notesbook_arm(subject: NotesbookSubject) -> Model {
     build(subject, false)
 }
 
-/// The 1-dof elbow (`notesbook-elbow`, §5.2, §6.2): the same arm with shoulder and wrist locked at 0.
+/// The 1-dof elbow (`notesbook-elbow (male)` or `(female)`, §5.2, §6.2): the same arm with shoulder and wrist locked at 0.
 pub fn notesbook_elbow(subject: NotesbookSubject) -> Model {
     build(subject, true)
 }
@@ -258,16 +261,20 @@ fn build(subject: NotesbookSubject, elbow_only: bool) -> Model {
         -p.triceps_insertion,
         PointKind::MuscleAttachment,
     ));
-    for (name, force) in [
-        ("biceps", BICEPS_MAX_FORCE),
-        ("triceps", triceps_max_force()),
+    for (name, force, parameters) in [
+        ("biceps", BICEPS_MAX_FORCE, biceps_parameters(subject)),
+        ("triceps", triceps_max_force(), triceps_parameters(subject)),
     ] {
         let path = vec![format!("{name}_origin"), format!("{name}_insertion")];
-        b.add_muscle(MuscleSpec::new(name, path).with_capacity(MuscleCapacity {
-            pcsa: None,
-            max_isometric_force: Some(force),
-            pennation_angle: 0.0,
-        }));
+        b.add_muscle(
+            MuscleSpec::new(name, path)
+                .with_capacity(MuscleCapacity {
+                    pcsa: None,
+                    max_isometric_force: Some(force),
+                    pennation_angle: 0.0,
+                })
+                .with_physiology(notesbook_physiology(parameters)),
+        );
     }
     // Built from constants checked by the tests below: a failure here is a programming error.
     b.build().expect("the NotesBook arm is a valid model")
@@ -336,6 +343,40 @@ mod tests {
             t.max_isometric_force * t.pennation_at_optimum.cos(),
             triceps_max_force(),
             max_relative = 0.006
+        );
+    }
+
+    #[test]
+    fn the_muscles_carry_their_subjects_physiology() {
+        for s in NotesbookSubject::ALL {
+            for model in [notesbook_arm(s), notesbook_elbow(s)] {
+                for (name, parameters) in [
+                    ("biceps", biceps_parameters(s)),
+                    ("triceps", triceps_parameters(s)),
+                ] {
+                    let muscle = model.muscle(model.muscle_id(name).unwrap());
+                    let p = muscle
+                        .physiology
+                        .expect("a NotesBook muscle has its physiology");
+                    assert_eq!(p.parameters, parameters);
+                    assert_eq!(p.curves, Some(CurveSet::thelen2003()));
+                    assert_eq!(p.tendon, TendonModel::Rigid);
+                    assert_eq!(
+                        p.activation,
+                        Some(ActivationDynamics::thelen_2003_default())
+                    );
+                }
+            }
+        }
+        // The male biceps: F₀ = 624.3 + 435.56 N, l_M0 + l_s = √(0.315² + 0.0574²) m.
+        let p = notesbook_elbow(NotesbookSubject::AdultMale).muscles()[0]
+            .physiology
+            .unwrap();
+        assert_relative_eq!(p.parameters.max_isometric_force, 1059.86, epsilon = 1e-9);
+        assert_relative_eq!(
+            p.parameters.optimal_fibre_length + p.parameters.tendon_slack_length,
+            0.315f64.hypot(0.2 * 0.287),
+            epsilon = 1e-12
         );
     }
 

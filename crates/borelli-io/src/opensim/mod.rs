@@ -35,7 +35,6 @@ pub use model::{
     read_osim_file, read_osim_file_parts, read_osim_str, read_osim_str_parts, MotionType,
     OsimCoordinate, OsimModel, OsimParts, OsimWarning,
 };
-pub use muscle::{OsimMuscle, OsimMuscleKind};
 pub use setup::{
     read_analyze_setup_file, read_analyze_setup_str, read_id_setup_file, read_id_setup_str,
     read_ik_setup_file, read_ik_setup_str, AnalyzeSetup, CoordinateTarget, IdSetup,

@@ -15,7 +15,7 @@ use borelli_core::spatial::{rotation_about, Mat3, Transform, Vec3};
 
 use super::error::OpenSimFileError;
 use super::function::{list, read_function};
-use super::muscle::{read_force_set, OsimMuscle};
+use super::muscle::read_force_set;
 use super::text::read_text;
 use super::wrap::read_wrap_objects;
 use super::xml::{child, Xml};
@@ -31,13 +31,12 @@ const MAX_FRAME_DEPTH: usize = 64;
 #[derive(Debug, Clone)]
 pub struct OsimModel {
     /// The validated model: bodies, joints, coordinates, markers and muscle attachment points,
-    /// muscles through the points of their paths that the core can represent.
+    /// muscles through the points of their paths that the core can represent, each with its
+    /// physiology ([`borelli_core::model::Muscle::physiology`]).
     pub model: Model,
     /// What the file says about each coordinate that [`Model`] does not hold, in the model's
     /// coordinate order.
     pub coordinates: Vec<OsimCoordinate>,
-    /// The Hill-type parameters of every muscle of the model, in the model's muscle order.
-    pub muscles: Vec<OsimMuscle>,
     /// The names of the file's muscles left unread ([`OsimParts::SKELETON`]), in file order.
     pub unread_muscles: Vec<String>,
     /// Everything in the file that the model does not represent, or represents differently from
@@ -238,7 +237,7 @@ pub fn read_osim_str_parts(
         point_names.insert(point.name.clone());
         builder.add_point(point);
     }
-    let (muscles, unread_muscles) = read_force_set(
+    let unread_muscles = read_force_set(
         &mut reader,
         model_node,
         &mut builder,
@@ -270,16 +269,9 @@ pub fn read_osim_str_parts(
                 })
                 .cloned()
                 .collect();
-            let muscles = model
-                .muscles()
-                .iter()
-                .filter_map(|m| muscles.iter().find(|o: &&OsimMuscle| o.name == m.name))
-                .cloned()
-                .collect();
             Ok(OsimModel {
                 model,
                 coordinates,
-                muscles,
                 unread_muscles,
                 warnings: reader.warnings,
             })

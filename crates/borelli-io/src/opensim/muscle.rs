@@ -1,5 +1,6 @@
-//! The muscles of an `.osim` model's `ForceSet`: Hill-type parameters and curve sets, and the
-//! points of their `GeometryPath`s as muscle attachment points of the model.
+//! The muscles of an `.osim` model's `ForceSet`: their physiology (Hill-type parameters, curves,
+//! tendon, activation) and the points of their `GeometryPath`s as muscle attachment points of the
+//! model.
 
 use std::collections::HashSet;
 
@@ -10,8 +11,10 @@ use borelli_core::model::{
     PathPointSpec, PathWrapSpec, PointKind, PointSpec, WrapMethod,
 };
 use borelli_core::muscle::{
-    ActivationDynamics, CurveSet, DeGroote2016Curves, MuscleTendonParameters, TendonModel,
-    Thelen2003Curves, DE_GROOTE_2016_TANH_STEEPNESS,
+    ActivationDynamics, CurveSet, DeGroote2016Curves, MusclePhysiology, MuscleTendonParameters,
+    TendonModel, Thelen2003Curves, DE_GROOTE_2016_ACTIVATION_TIME_CONSTANT,
+    DE_GROOTE_2016_DEACTIVATION_TIME_CONSTANT, DE_GROOTE_2016_TANH_STEEPNESS,
+    THELEN_2003_ACTIVATION_TIME_CONSTANT, THELEN_2003_DEACTIVATION_TIME_CONSTANT,
 };
 use borelli_core::spatial::Vec3;
 
@@ -20,49 +23,15 @@ use super::function::read_function;
 use super::model::{objects, resolve_path, CoordinateRef, OsimParts, Reader};
 use super::xml::child;
 
-/// Which OpenSim muscle class a muscle is.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum OsimMuscleKind {
-    /// `Thelen2003Muscle`.
-    Thelen2003,
-    /// `Millard2012EquilibriumMuscle`.
-    Millard2012Equilibrium,
-    /// `DeGrooteFregly2016Muscle`.
-    DeGrooteFregly2016,
-    /// Another class whose name ends in `Muscle`, read by the properties every muscle has.
-    Other(String),
-}
-
-/// A muscle of an `.osim` model: its Hill-type parameters and what the file says of its curves
-/// and activation.
-#[derive(Debug, Clone, PartialEq)]
-pub struct OsimMuscle {
-    /// The muscle's name, also its name in the model.
-    pub name: String,
-    /// The OpenSim class.
-    pub kind: OsimMuscleKind,
-    /// `max_isometric_force` (N), `optimal_fiber_length` (m), `tendon_slack_length` (m),
-    /// `pennation_angle_at_optimal` (rad, 0 when absent), `max_contraction_velocity`
-    /// (optimal fibre lengths per second, 10 when absent).
-    pub parameters: MuscleTendonParameters,
-    /// Thelen 2003 curves with the file's `KshapeActive`, `KshapePassive`, `FmaxMuscleStrain`,
-    /// `FmaxTendonStrain`, `Af` and `Flen` (OpenSim's defaults 0.45, 5, 0.6, 0.033, 0.25, 1.8 for
-    /// those absent); De Groote 2016 curves with the file's `passive_fiber_strain_at_one_norm_force`
-    /// and `tendon_strain_at_one_norm_force`; `None` for classes whose curves Borelli lacks
-    /// (Millard 2012's quintic Bézier curves), with a warning.
-    pub curves: Option<CurveSet>,
-    /// Activation dynamics with the file's `activation_time_constant` and
-    /// `deactivation_time_constant`: Thelen 2003's law for Thelen and Millard muscles (OpenSim's
-    /// first-order activation of both), De Groote 2016's for De Groote–Fregly muscles; `None` for
-    /// other classes.
-    pub activation: Option<ActivationDynamics>,
-    /// Rigid when the file sets `ignore_tendon_compliance`, otherwise compliant.
-    pub tendon: TendonModel,
-}
+/// τ_act of OpenSim's `Millard2012EquilibriumMuscle` (its `MuscleFirstOrderActivationDynamicModel`), s.
+const MILLARD_2012_ACTIVATION_TIME_CONSTANT: f64 = 0.010;
+/// τ_deact of OpenSim's `Millard2012EquilibriumMuscle`, s.
+const MILLARD_2012_DEACTIVATION_TIME_CONSTANT: f64 = 0.040;
 
 /// Reads the `ForceSet`: every `*Muscle` becomes a model muscle through the points of its path
-/// that the core represents, and an [`OsimMuscle`] (unless `parts` leaves the muscles out: then
-/// only its name is returned, second); every other force is a warning.
+/// that the core represents, with its physiology (see [`physiology`]) and a capacity of its
+/// `max_isometric_force` at its `pennation_angle_at_optimal`, unless `parts` leaves the muscles
+/// out: then only their names are returned. Every other force is a warning.
 ///
 /// Path points: each becomes a muscle attachment point at its `location` in its
 /// `socket_parent_frame`, named as in the file (or `muscle/point` when that name is taken). A
@@ -81,8 +50,8 @@ pub(super) fn read_force_set(
     builder: &mut ModelBuilder,
     point_names: &mut HashSet<String>,
     parts: OsimParts,
-) -> Result<(Vec<OsimMuscle>, Vec<String>), OpenSimFileError> {
-    let (mut muscles, mut unread) = (Vec::new(), Vec::new());
+) -> Result<Vec<String>, OpenSimFileError> {
+    let mut unread = Vec::new();
     for force in objects(model, "ForceSet") {
         let tag = force.tag_name();
         if tag.ends_with("Muscle") && !parts.muscles {
@@ -98,7 +67,7 @@ pub(super) fn read_force_set(
         }
         let name = reader.name(force)?;
         reader.place(&name, force);
-        let muscle = muscle(reader, force, name.clone())?;
+        let physiology = physiology(reader, force, &name)?;
         let points = path_points(reader, force, &name, point_names)?;
         let wraps = path_wraps(reader, force, &name, points.len())?;
         let always = points
@@ -123,29 +92,46 @@ pub(super) fn read_force_set(
             });
             builder.add_point(point);
         }
+        let parameters = &physiology.parameters;
         builder.add_muscle(
             MuscleSpec::through(name, path)
                 .with_wraps(wraps)
                 .with_capacity(MuscleCapacity {
                     pcsa: None,
-                    max_isometric_force: Some(muscle.parameters.max_isometric_force),
-                    pennation_angle: muscle.parameters.pennation_at_optimum,
-                }),
+                    max_isometric_force: Some(parameters.max_isometric_force),
+                    pennation_angle: parameters.pennation_at_optimum,
+                })
+                .with_physiology(physiology),
         );
-        muscles.push(muscle);
     }
-    Ok((muscles, unread))
+    Ok(unread)
 }
 
-fn muscle(reader: &mut Reader, node: Node, name: String) -> Result<OsimMuscle, OpenSimFileError> {
+/// A muscle's physiology from the properties of its class, OpenSim's defaults for those absent:
+///
+/// - parameters: `max_isometric_force` (N), `optimal_fiber_length` and `tendon_slack_length` (m,
+///   required), `pennation_angle_at_optimal` (rad, default 0), `max_contraction_velocity`
+///   (optimal fibre lengths per second, default 10);
+/// - curves: for a `Thelen2003Muscle`, Thelen 2003 curves with its `KshapeActive`,
+///   `KshapePassive`, `FmaxMuscleStrain`, `FmaxTendonStrain`, `Af` and `Flen` (OpenSim's defaults
+///   0.45, 5, 0.6, 0.033, 0.25, 1.8); for a `DeGrooteFregly2016Muscle`, De Groote 2016 curves
+///   with its `passive_fiber_strain_at_one_norm_force` and `tendon_strain_at_one_norm_force`
+///   (0.6, 0.049); none for a `Millard2012EquilibriumMuscle`, whose quintic Bézier curves Borelli
+///   does not have, nor for another class (each with a warning);
+/// - tendon: rigid when `ignore_tendon_compliance` is true, otherwise compliant;
+/// - activation: Thelen 2003's law for Thelen and Millard muscles (OpenSim's first-order
+///   activation of both; default τ_act, τ_deact 15 and 50 ms for Thelen, 10 and 40 ms for
+///   Millard), De Groote 2016's for De Groote–Fregly muscles (15 and 60 ms, tanh steepness 10),
+///   with the file's `activation_time_constant` and `deactivation_time_constant`; none for another
+///   class, nor when `ignore_activation_dynamics` is true (activation then equals excitation, which
+///   none of Borelli's laws is), with a warning.
+fn physiology(
+    reader: &mut Reader,
+    node: Node,
+    name: &str,
+) -> Result<MusclePhysiology, OpenSimFileError> {
     let xml = reader.xml;
     let tag = node.tag_name();
-    let kind = match tag {
-        "Thelen2003Muscle" => OsimMuscleKind::Thelen2003,
-        "Millard2012EquilibriumMuscle" => OsimMuscleKind::Millard2012Equilibrium,
-        "DeGrooteFregly2016Muscle" => OsimMuscleKind::DeGrooteFregly2016,
-        other => OsimMuscleKind::Other(other.to_string()),
-    };
     let required = |tag: &str| -> Result<f64, OpenSimFileError> {
         xml.number(node, tag)?
             .ok_or_else(|| OpenSimFileError::Missing {
@@ -169,12 +155,18 @@ fn muscle(reader: &mut Reader, node: Node, name: String) -> Result<OsimMuscle, O
         expected: format!("valid parameters of muscle '{name}'"),
         found: what,
     };
-    parameters.validate().map_err(|e| invalid(e.to_string()))?;
     let or = |tag: &str, default: f64| -> Result<f64, OpenSimFileError> {
         Ok(xml.number(node, tag)?.unwrap_or(default))
     };
-    let (curves, activation) = match kind {
-        OsimMuscleKind::Thelen2003 => (
+    let thelen_activation = |activation: f64, deactivation: f64| {
+        ActivationDynamics::thelen_2003(
+            or("activation_time_constant", activation)?,
+            or("deactivation_time_constant", deactivation)?,
+        )
+        .map_err(|e| invalid(e.to_string()))
+    };
+    let (curves, mut activation) = match tag {
+        "Thelen2003Muscle" => (
             Some(CurveSet::Thelen2003(Thelen2003Curves {
                 active_shape: or("KshapeActive", 0.45)?,
                 passive_shape: or("KshapePassive", 5.0)?,
@@ -183,15 +175,12 @@ fn muscle(reader: &mut Reader, node: Node, name: String) -> Result<OsimMuscle, O
                 force_velocity_curvature: or("Af", 0.25)?,
                 lengthening_plateau: or("Flen", 1.8)?,
             })),
-            Some(
-                ActivationDynamics::thelen_2003(
-                    or("activation_time_constant", 0.01)?,
-                    or("deactivation_time_constant", 0.04)?,
-                )
-                .map_err(|e| invalid(e.to_string()))?,
-            ),
+            Some(thelen_activation(
+                THELEN_2003_ACTIVATION_TIME_CONSTANT,
+                THELEN_2003_DEACTIVATION_TIME_CONSTANT,
+            )?),
         ),
-        OsimMuscleKind::DeGrooteFregly2016 => (
+        "DeGrooteFregly2016Muscle" => (
             Some(CurveSet::DeGroote2016(DeGroote2016Curves {
                 passive_strain_at_one_norm_force: or(
                     "passive_fiber_strain_at_one_norm_force",
@@ -201,34 +190,46 @@ fn muscle(reader: &mut Reader, node: Node, name: String) -> Result<OsimMuscle, O
             })),
             Some(
                 ActivationDynamics::de_groote_2016(
-                    or("activation_time_constant", 0.015)?,
-                    or("deactivation_time_constant", 0.060)?,
+                    or(
+                        "activation_time_constant",
+                        DE_GROOTE_2016_ACTIVATION_TIME_CONSTANT,
+                    )?,
+                    or(
+                        "deactivation_time_constant",
+                        DE_GROOTE_2016_DEACTIVATION_TIME_CONSTANT,
+                    )?,
                     DE_GROOTE_2016_TANH_STEEPNESS,
                 )
                 .map_err(|e| invalid(e.to_string()))?,
             ),
         ),
-        OsimMuscleKind::Millard2012Equilibrium => (
+        "Millard2012EquilibriumMuscle" => (
             None,
-            Some(
-                ActivationDynamics::thelen_2003(
-                    or("activation_time_constant", 0.01)?,
-                    or("deactivation_time_constant", 0.04)?,
-                )
-                .map_err(|e| invalid(e.to_string()))?,
-            ),
+            Some(thelen_activation(
+                MILLARD_2012_ACTIVATION_TIME_CONSTANT,
+                MILLARD_2012_DEACTIVATION_TIME_CONSTANT,
+            )?),
         ),
-        OsimMuscleKind::Other(_) => (None, None),
+        _ => (None, None),
     };
-    if let Some(curves) = &curves {
-        curves.validate().map_err(|e| invalid(e.to_string()))?;
-    } else {
+    if curves.is_none() {
+        let read = if activation.is_some() {
+            "its parameters, tendon and activation are read, its curves are not"
+        } else {
+            "its parameters and tendon are read, its curves and activation are not"
+        };
         reader.warn(
             node,
-            format!(
-                "Borelli has no curve set for <{tag}>: its parameters and path are read, its \
-                 curves are not"
-            ),
+            format!("Borelli has no curve set for <{tag}>: {read}; a simulation chooses them"),
+        );
+    }
+    if activation.is_some() && xml.flag(node, "ignore_activation_dynamics")? == Some(true) {
+        activation = None;
+        reader.warn(
+            node,
+            "ignores activation dynamics (activation equals excitation), which no activation \
+             law of Borelli's reproduces: its activation is not read"
+                .into(),
         );
     }
     let tendon = if xml.flag(node, "ignore_tendon_compliance")? == Some(true) {
@@ -236,14 +237,14 @@ fn muscle(reader: &mut Reader, node: Node, name: String) -> Result<OsimMuscle, O
     } else {
         TendonModel::Compliant
     };
-    Ok(OsimMuscle {
-        name,
-        kind,
+    let physiology = MusclePhysiology {
         parameters,
         curves,
-        activation,
         tendon,
-    })
+        activation,
+    };
+    physiology.validate().map_err(|e| invalid(e.to_string()))?;
+    Ok(physiology)
 }
 
 /// The representable points of a muscle's path, origin first, each with how it takes part;

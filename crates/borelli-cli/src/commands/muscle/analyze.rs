@@ -11,9 +11,7 @@ use anyhow::{bail, Context, Result};
 use borelli_core::kinematics::{forward_kinematics, moment_arms, muscle_length};
 use borelli_core::model::{Coordinate, CoordinateId, Data, Model, MuscleId};
 use borelli_core::motion::{CoordinateRange, ProfileKind, TrajectorySpec};
-use borelli_core::muscle::{
-    CurveSet, HillTypeMuscle, MuscleTendonEquilibrium, MuscleTendonParameters, TendonModel,
-};
+use borelli_core::muscle::{CurveSet, HillTypeMuscle, MuscleTendonEquilibrium};
 use borelli_io::opensim::{
     read_analyze_setup_file, read_osim_file, read_storage_file, write_storage, IdTrial,
     IdTrialSettings, OsimModel,
@@ -33,10 +31,12 @@ use crate::plot::{render_svg, LinePlot, Series};
 /// Analyse every muscle of a model over a motion: muscle_analysis.csv and plots of lengths, moment
 /// arms, pennation and tendon forces, written into the output directory.
 ///
-/// Muscles with Hill-type parameters (the NotesBook arm's and elbow's biceps, an OpenSim model's
-/// muscles) get their fibre length, pennation angle and tendon force from the muscle–tendon
-/// equilibrium at the motion's muscle–tendon velocity; the others get their geometry only, and the
-/// summary says so.
+/// Muscles whose model gives their physiology (the NotesBook arm's and elbow's biceps and triceps,
+/// an OpenSim model's muscles, a model file's muscles with a [muscles.physiology] table) get their
+/// fibre length, pennation angle and tendon force from the muscle–tendon equilibrium at the
+/// motion's muscle–tendon velocity, with their own parameters and the --curves and --tendon asked
+/// for (OpenSim's tables: with each muscle's own curves and tendon); the others get their geometry
+/// only, and the summary says so.
 ///
 /// The motion is a synthetic --trajectory, a recorded --motion (a .mot/.sto of coordinates, as IK
 /// writes it, on an .osim MODEL), or the coordinates file of an OpenSim AnalyzeTool --setup with a
@@ -193,37 +193,6 @@ struct OpenSimTables {
     compute_moments: bool,
 }
 
-/// The muscles' Hill-type parameters and curves as the model gives them.
-struct Muscles<'a> {
-    args: &'a AnalyzeArgs,
-    osim: Option<&'a OsimModel>,
-}
-
-impl Muscles<'_> {
-    fn parameters(&self, name: &str) -> Option<MuscleTendonParameters> {
-        match self.osim {
-            Some(osim) => osim
-                .muscles
-                .iter()
-                .find(|m| m.name == name)
-                .map(|m| m.parameters),
-            None => self.args.model.hill_parameters(name),
-        }
-    }
-
-    /// The curves and tendon of the muscle's own class, for OpenSim's tables (else the first of
-    /// --curves and --tendon).
-    fn own(&self, name: &str, sets: &[CurveSet]) -> (CurveSet, TendonModel) {
-        let own = self
-            .osim
-            .and_then(|osim| osim.muscles.iter().find(|m| m.name == name));
-        (
-            own.and_then(|m| m.curves).unwrap_or(sets[0]),
-            own.map_or(self.args.tendon.model(), |m| m.tendon),
-        )
-    }
-}
-
 pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
     if let Some(setup) = &args.setup {
         return run_setup(setup, args, global);
@@ -256,13 +225,8 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
         };
         let muscles: Vec<MuscleId> = (0..osim.model.muscles().len()).map(MuscleId).collect();
         let dir = args.output.clone().unwrap_or_else(default_output);
-        let hill = Muscles {
-            args,
-            osim: Some(osim),
-        };
         return analyse(
             &osim.model,
-            &hill,
             &muscles,
             &motion,
             &dir,
@@ -290,8 +254,7 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
     };
     let muscles: Vec<MuscleId> = (0..model.muscles().len()).map(MuscleId).collect();
     let dir = args.output.clone().unwrap_or_else(default_output);
-    let hill = Muscles { args, osim: None };
-    analyse(&model, &hill, &muscles, &motion, &dir, None, args, global)
+    analyse(&model, &muscles, &motion, &dir, None, args, global)
 }
 
 fn default_output() -> PathBuf {
@@ -423,20 +386,7 @@ fn run_setup(path: &Path, args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()>
         .output
         .clone()
         .unwrap_or_else(|| setup.results_directory.clone());
-    let hill = Muscles {
-        args,
-        osim: Some(osim),
-    };
-    analyse(
-        model,
-        &hill,
-        &muscles,
-        &motion,
-        &dir,
-        Some(&tables),
-        args,
-        global,
-    )
+    analyse(model, &muscles, &motion, &dir, Some(&tables), args, global)
 }
 
 /// Every muscle of `muscles` over `motion`: the CSV, the plots and the summary, and OpenSim's
@@ -444,7 +394,6 @@ fn run_setup(path: &Path, args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()>
 #[allow(clippy::too_many_arguments)]
 fn analyse(
     model: &Model,
-    hill: &Muscles,
     muscles: &[MuscleId],
     motion: &Motion,
     dir: &Path,
@@ -497,13 +446,14 @@ fn analyse(
                 h.arms.iter().any(|a| a[k].abs() > CROSSING_ARM)
             })
             .collect();
-        let name = &model.muscle(h.id).name;
-        let Some(parameters) = hill.parameters(name) else {
+        let muscle = model.muscle(h.id);
+        let name = &muscle.name;
+        let Some(physiology) = &muscle.physiology else {
             continue;
         };
         for set in &sets {
             let unit = HillTypeMuscle {
-                parameters,
+                parameters: physiology.parameters,
                 curves: *set,
                 tendon: args.tendon.model(),
             };
@@ -538,9 +488,7 @@ fn analyse(
 
     let mut files = Files::in_dir(dir)?;
     if let Some(tables) = tables {
-        write_opensim_tables(
-            &mut files, model, hill, &histories, motion, tables, &sets, args,
-        )?;
+        write_opensim_tables(&mut files, model, &histories, motion, tables, &sets, args)?;
     }
     files.write(
         "muscle_analysis.csv",
@@ -684,7 +632,6 @@ fn fibre_history(
 fn write_opensim_tables(
     files: &mut Files,
     model: &Model,
-    hill: &Muscles,
     histories: &[MuscleHistory],
     motion: &Motion,
     tables: &OpenSimTables,
@@ -700,15 +647,13 @@ fn write_opensim_tables(
     let mut tendon = Vec::with_capacity(histories.len());
     let mut force = Vec::with_capacity(histories.len());
     for h in histories {
-        let name = &model.muscle(h.id).name;
-        match hill.parameters(name) {
-            Some(parameters) => {
-                let (curves, tendon_model) = hill.own(name, sets);
-                let unit = HillTypeMuscle {
-                    parameters,
-                    curves,
-                    tendon: tendon_model,
-                };
+        let muscle = model.muscle(h.id);
+        let name = &muscle.name;
+        // The muscle's own curves (the first of --curves when its source's are not Borelli's)
+        // and tendon, as OpenSim computes the tables.
+        match muscle.hill_type_muscle(sets[0]) {
+            Some(unit) => {
+                let parameters = unit.parameters;
                 let states = fibre_history(&unit, h, &motion.times, args.activation, name, args)?;
                 fibre.push(states.iter().map(|f| f.fibre_length).collect::<Vec<_>>());
                 tendon.push(
@@ -850,8 +795,8 @@ fn summary(model: &Model, histories: &[MuscleHistory], args: &AnalyzeArgs) -> (T
                 "-".into(),
             ]);
             t.notes.push(format!(
-                "{name}: geometry only — Borelli has no Hill-type parameters (F₀, l_M0, l_s, α₀, v_max) \
-                 for this muscle of model '{}', so no fibre length, pennation or force",
+                "{name}: geometry only — this muscle of model '{}' carries no physiology (Hill-type \
+                 parameters F₀, l_M0, l_s, α₀, v_max), so no fibre length, pennation or force",
                 model.name()
             ));
         }

@@ -940,15 +940,17 @@ fn moment_angle(
             names(model.muscles().iter().map(|m| m.name.as_str()))
         )
     })?;
-    let Some(parameters) = model_args.hill_parameters(&args.muscle) else {
+    let Some(physiology) = model.muscle(muscle).physiology else {
         bail!(
-            "muscle '{}' of model '{}' has no Hill-type parameters (F₀, l_M0, l_s, α₀, v_max), which \
-             the moment–angle curve needs; Borelli has them for the NotesBook arm's and elbow's biceps \
-             and triceps and for OpenSim models' muscles",
+            "muscle '{}' of model '{}' carries no physiology (Hill-type parameters F₀, l_M0, l_s, \
+             α₀, v_max), which the moment–angle curve needs; the NotesBook arm's and elbow's biceps \
+             and triceps, OpenSim models' muscles and model-file muscles with a [muscles.physiology] \
+             table carry it",
             args.muscle,
             model.name()
         );
     };
+    let parameters = physiology.parameters;
     let coordinate = match &args.coordinate {
         Some(name) => coordinates::find(&model, name)?,
         None => default_coordinate(&model, muscle)?,
