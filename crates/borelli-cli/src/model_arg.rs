@@ -1,15 +1,12 @@
 //! The MODEL argument: a built-in model by name, or the path of a Borelli model file (`.toml`), a
 //! URDF file (`.urdf`) or an OpenSim model (`.osim`).
 
-use std::path::Path;
-
 use anyhow::{bail, Result};
 use borelli_core::anatomy::Sex;
 use borelli_core::model::{Model, PointId, PointKind};
-use borelli_core::models::notesbook_arm::{muscle_parameters, NotesbookSubject};
+use borelli_core::models::notesbook_arm::NotesbookSubject;
 use borelli_core::models::registry::{BuiltInError, BuiltInSubject, BUILT_IN_MODELS};
-use borelli_core::muscle::MuscleTendonParameters;
-use borelli_io::opensim::{read_osim_file, OsimParts};
+use borelli_io::opensim::OsimParts;
 use borelli_io::{load_model, LoadError, LoadedModel, ModelOption, ModelOptions};
 use clap::{Args, ValueEnum};
 
@@ -35,10 +32,6 @@ pub struct ModelArgs {
     /// free-flyer: q = [x y z qx qy qz qw], nq 7, nv 6) instead of fixing it to ground [default: fixed base].
     #[arg(long)]
     pub freeflyer: bool,
-    /// The Hill-type parameters an OpenSim model's muscles carry, by muscle name, kept when the
-    /// model is loaded.
-    #[arg(skip)]
-    osim_muscles: std::cell::OnceCell<Vec<(String, MuscleTendonParameters)>>,
 }
 
 /// A subject of the NotesBook's Appendix D.
@@ -86,21 +79,6 @@ impl ModelArgs {
 
     /// Loads the model the arguments name, its warnings on stderr.
     pub fn load(&self) -> Result<Model> {
-        if has_extension(&self.model, "osim") && self.options() == ModelOptions::default() {
-            // The muscles' Hill-type parameters are kept for `hill_parameters`.
-            let read = read_osim_file(&self.model)?;
-            for warning in &read.warnings {
-                eprintln!("warning: {warning}");
-            }
-            let muscles = read
-                .muscles
-                .iter()
-                .map(|m| (m.name.clone(), m.parameters))
-                .collect();
-            // A second load of the same ModelArgs reads the same file: keep the first.
-            let _ = self.osim_muscles.set(muscles);
-            return Ok(read.model);
-        }
         let loaded = load_model(&self.model, &self.options()).map_err(|e| flag_error(e, self))?;
         for warning in &loaded.warnings {
             eprintln!("warning: {warning}");
@@ -151,31 +129,8 @@ impl ModelArgs {
             height: None,
             mass: None,
             freeflyer: false,
-            osim_muscles: Default::default(),
         }
     }
-
-    /// The Hill-type parameters (F₀, l_M0, l_s, α₀, v_max) of a muscle of the model, where Borelli
-    /// has them: the NotesBook arm's and elbow's biceps and triceps ([`muscle_parameters`] of the
-    /// subject) and the muscles of a loaded OpenSim model (its file's values). `None` for every
-    /// other muscle, and for Borelli model files and URDF, which give a muscle's capacity only.
-    pub fn hill_parameters(&self, muscle: &str) -> Option<MuscleTendonParameters> {
-        if let Some(muscles) = self.osim_muscles.get() {
-            return muscles.iter().find(|(n, _)| n == muscle).map(|(_, p)| *p);
-        }
-        let subject = self.subject.unwrap_or(Subject::Male).notesbook();
-        match (self.model.as_str(), muscle) {
-            ("notesbook-arm" | "notesbook-elbow", name) => muscle_parameters(subject, name),
-            _ => None,
-        }
-    }
-}
-
-/// Whether the path `name` ends in `.extension`, in any case.
-fn has_extension(name: &str, extension: &str) -> bool {
-    Path::new(name)
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case(extension))
 }
 
 /// The built-in models, one a line, for error messages and help.
