@@ -134,7 +134,10 @@ fn muscle_analyze_elbow_biceps_shortens_monotonically_as_the_elbow_flexes() {
         ],
     );
     let v = json(&o);
-    let csv = read(&dir.path().join("muscle-analysis/muscle_analysis.csv"));
+    let csv = read(
+        &dir.path()
+            .join("borelli-output/muscle-analyze/muscle_analysis.csv"),
+    );
     let angle = column(&csv, "elbow_flexion_deg");
     let length = column(&csv, "biceps_length_m");
     assert_eq!(angle.len(), 101);
@@ -166,21 +169,24 @@ fn muscle_analyze_elbow_biceps_shortens_monotonically_as_the_elbow_flexes() {
         triceps[1..].iter().all(|&r| r < 0.0),
         "the triceps extends it"
     );
-    let force = column(&csv, "biceps_thelen2003_tendon_force_N");
+    let force = column(&csv, "biceps_thelen2003_tendon_force_n");
     assert!(force.iter().all(|&f| f.is_finite() && f >= 0.0));
     assert!(csv
         .lines()
         .next()
         .unwrap()
         .contains("biceps_thelen2003_fibre_length_m"));
-    let triceps_force = column(&csv, "triceps_thelen2003_tendon_force_N");
+    let triceps_force = column(&csv, "triceps_thelen2003_tendon_force_n");
     assert!(triceps_force.iter().all(|&f| f.is_finite() && f >= 0.0));
     let muscles = v["muscles"].as_array().unwrap();
-    assert_eq!(muscles[0]["hill_parameters"], true);
+    assert_eq!(muscles[0]["physiology"], true);
     assert_eq!(muscles[1]["name"], "triceps");
-    assert_eq!(muscles[1]["hill_parameters"], true);
+    assert_eq!(muscles[1]["physiology"], true);
     for file in ["muscle_lengths.svg", "moment_arms.svg", "tendon_forces.svg"] {
-        assert!(read(&dir.path().join("muscle-analysis").join(file)).contains("<polyline"));
+        assert!(
+            read(&dir.path().join("borelli-output/muscle-analyze").join(file))
+                .contains("<polyline")
+        );
     }
 }
 

@@ -230,8 +230,13 @@ fn motion_flags_name_what_is_wrong() {
     let motion = motion.to_str().unwrap();
     let reversed = run(&["--motion", motion, "--time-range", "1.5", "0.5"]);
     assert!(reversed.contains("--time-range 1.5 0.5"), "{reversed}");
-    let not_osim = borelli(&["muscle", "analyze", "notesbook-elbow", "--motion", motion]);
-    assert!(common::stderr(&not_osim).contains("needs an OpenSim model (.osim)"));
+    // Any model takes a motion, but only a motion of its own coordinates.
+    let other_model = borelli(&["muscle", "analyze", "notesbook-elbow", "--motion", motion]);
+    let e = common::stderr(&other_model);
+    assert!(
+        e.contains("no column names a coordinate of model 'notesbook-elbow"),
+        "{e}"
+    );
     let missing = run(&["--motion", "no-such-walk.mot"]);
     assert!(missing.contains("no-such-walk.mot"), "{missing}");
 }

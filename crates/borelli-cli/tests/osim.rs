@@ -108,7 +108,7 @@ fn muscle_analysis_of_arm26_follows_anatomy() {
         let length = column(&format!("{extensor}_length_m"));
         assert!(monotone(&length, true), "{extensor} lengthens: {length:?}");
     }
-    let force = column("TRIlong_thelen2003_tendon_force_N");
+    let force = column("TRIlong_thelen2003_tendon_force_n");
     assert!(force.iter().all(|f| f.is_finite() && *f >= 0.0));
 }
 

@@ -7,9 +7,13 @@
 //! - [`InverseKinematicsTool`]: a marker trial solved frame by frame (`<InverseKinematicsTool>`).
 //! - [`InverseDynamicsTool`]: the generalized forces of a measured motion
 //!   (`<InverseDynamicsTool>`).
+//! - [`MuscleAnalysisTool`]: muscle lengths, moment arms, fibre states and forces along a
+//!   measured motion (`<AnalyzeTool>` with a `<MuscleAnalysis>`).
 //!
 //! Beside them, the studies every front-end runs on a model, each returning a typed,
-//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets). Their
+//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets),
+//! [`muscle_analysis::analyse_motion`] (a model's muscles along a synthetic motion),
+//! [`muscle_curves`] (the curves of a Hill-type muscle). Their
 //! state is given by coordinate names ([`coordinates`]); their serialized results give angles in
 //! degrees under names that say so ([`units`]).
 
@@ -17,6 +21,7 @@ pub mod coordinates;
 mod inverse_dynamics;
 mod inverse_kinematics;
 pub mod inverse_pose;
+pub mod muscle_analysis;
 pub mod units;
 
 use std::fmt;
@@ -29,6 +34,7 @@ use crate::opensim::{IdTrialError, IkTrialError, OpenSimFileError, TableError};
 
 pub use inverse_dynamics::{read_external_loads, IdResults, InverseDynamicsTool};
 pub use inverse_kinematics::{IkOutputs, IkResults, InverseKinematicsTool};
+pub use muscle_analysis::{MuscleAnalysisResults, MuscleAnalysisTool};
 
 /// A tool of the lab pipeline.
 pub trait Tool {
@@ -79,6 +85,9 @@ pub enum ToolError {
     /// An inverse-dynamics trial that cannot be prepared or solved.
     #[error(transparent)]
     Id(#[from] IdTrialError),
+    /// A muscle analysis that cannot be prepared or run.
+    #[error(transparent)]
+    MuscleAnalysis(#[from] muscle_analysis::MuscleAnalysisError),
     /// A result table that cannot be built.
     #[error(transparent)]
     Table(#[from] TableError),

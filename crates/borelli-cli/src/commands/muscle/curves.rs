@@ -1082,7 +1082,7 @@ fn moment_angle(
         "model": model.name(),
         "muscle": args.muscle,
         "coordinate": c.name,
-        "tendon": args.tendon.name(),
+        "tendon": borelli_io::tools::muscle_analysis::tendon_name(args.tendon.model()),
         "max_moment_arm_m": json_num(arm_max.moment_arm),
         "max_moment_arm_at": json_num(x(arm_max)),
         "maxima": maxima,
@@ -1096,7 +1096,7 @@ fn moment_angle(
                     "{}: force, moment arm, moment ({}, {} tendon, a = 1)",
                     args.muscle,
                     model.name(),
-                    args.tendon.name()
+                    borelli_io::tools::muscle_analysis::tendon_name(args.tendon.model())
                 ),
                 &format!("{} ({})", c.name, unit(c)),
                 "normalized to its maximum",

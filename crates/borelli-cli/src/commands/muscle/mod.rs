@@ -8,8 +8,10 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
-use borelli_core::muscle::{ActivationDynamics, CurveSet, TendonModel};
-use clap::{Args, Subcommand, ValueEnum};
+use borelli_core::muscle::{ActivationDynamics, CurveSet};
+use clap::{Args, Subcommand};
+
+pub use crate::flags::muscle_model::{CurvesArg, TendonArg};
 use serde_json::{json, Value};
 
 use crate::output::{write_atomic, GlobalArgs, Table};
@@ -36,28 +38,6 @@ pub fn run(command: &MuscleCommand, global: &GlobalArgs) -> Result<()> {
     }
 }
 
-/// Which published curve sets to use.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum CurvesArg {
-    /// Thelen (2003), OpenSim's Thelen2003Muscle.
-    Thelen2003,
-    /// De Groote et al. (2016), OpenSim's DeGrooteFregly2016Muscle.
-    #[value(name = "degroote2016")]
-    DeGroote2016,
-    /// Both, side by side.
-    Both,
-}
-
-impl CurvesArg {
-    pub fn sets(self) -> Vec<CurveSet> {
-        match self {
-            CurvesArg::Thelen2003 => vec![CurveSet::thelen2003()],
-            CurvesArg::DeGroote2016 => vec![CurveSet::de_groote2016()],
-            CurvesArg::Both => vec![CurveSet::thelen2003(), CurveSet::de_groote2016()],
-        }
-    }
-}
-
 /// The name of a curve set in file columns (`thelen2003`).
 pub fn set_key(set: &CurveSet) -> String {
     set.name().to_lowercase()
@@ -69,41 +49,6 @@ pub fn activation_dynamics(set: &CurveSet) -> ActivationDynamics {
     match set {
         CurveSet::Thelen2003(_) => ActivationDynamics::thelen_2003_default(),
         CurveSet::DeGroote2016(_) => ActivationDynamics::de_groote_2016_default(),
-    }
-}
-
-/// How the tendon is modelled.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum TendonArg {
-    /// Inextensible at its slack length.
-    Rigid,
-    /// Elastic, along the curve set's tendon force–strain curve.
-    Compliant,
-}
-
-impl TendonArg {
-    pub fn model(self) -> TendonModel {
-        match self {
-            TendonArg::Rigid => TendonModel::Rigid,
-            TendonArg::Compliant => TendonModel::Compliant,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            TendonArg::Rigid => "rigid",
-            TendonArg::Compliant => "compliant",
-        }
-    }
-}
-
-/// Parses an activation in [0, 1] (clap value parser).
-pub fn parse_activation(s: &str) -> Result<f64, String> {
-    match s.trim().parse::<f64>() {
-        Ok(a) if (0.0..=1.0).contains(&a) => Ok(a),
-        _ => Err(format!(
-            "'{s}' is not an activation: a number from 0 (passive) to 1 (maximal)"
-        )),
     }
 }
 
@@ -153,19 +98,5 @@ impl Files {
             list.push(json!({"path": path.display().to_string(), "content": content}));
         }
         (t, Value::Array(list))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn activation_outside_zero_to_one_is_refused_naming_the_value() {
-        assert_eq!(parse_activation("0.5"), Ok(0.5));
-        assert_eq!(parse_activation("1"), Ok(1.0));
-        for bad in ["1.5", "-0.1", "NaN", "full"] {
-            assert!(parse_activation(bad).unwrap_err().contains(bad), "{bad}");
-        }
     }
 }
