@@ -936,3 +936,167 @@ fn fibre_states(
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The NotesBook elbow flexing at 90°/s from 10° to 100° over 1 s, sampled at 100 Hz, as an
+    /// IK result in degrees would give it.
+    fn elbow_flexion() -> (LoadedModel, Table) {
+        let model = load_model("notesbook-elbow", &ModelOptions::default()).unwrap();
+        let times: Vec<f64> = (0..=100).map(|i| 0.01 * i as f64).collect();
+        let angles = times.iter().map(|t| 10.0 + 90.0 * t).collect();
+        let table = Table::new(
+            "elbow",
+            vec!["elbow_flexion".into()],
+            times,
+            vec![angles],
+            true,
+        )
+        .unwrap();
+        (model, table)
+    }
+
+    fn table<'a>(results: &'a MuscleAnalysisResults, quantity: &str) -> &'a Table {
+        &results
+            .tables
+            .iter()
+            .find(|t| t.quantity == quantity)
+            .unwrap_or_else(|| panic!("no {quantity} table"))
+            .table
+    }
+
+    #[test]
+    fn a_measured_motion_of_a_built_in_model_gives_moment_arms_as_minus_the_length_slope() {
+        let (model, motion) = elbow_flexion();
+        let tool = MuscleAnalysisTool::new(
+            model,
+            &motion,
+            "elbow.mot",
+            &MeasuredMotionSettings::default(),
+        )
+        .unwrap();
+        let results = tool.run(&mut |_| {}).unwrap();
+        assert_eq!(results.times.len(), 101);
+        let lengths = table(&results, "Length");
+        let arms = table(&results, "MomentArm_elbow_flexion");
+        assert_eq!(lengths.labels(), ["biceps", "triceps"]);
+        let step = 0.9f64.to_radians();
+        for muscle in ["biceps", "triceps"] {
+            let l = lengths.column(muscle).unwrap();
+            let r = arms.column(muscle).unwrap();
+            for i in 1..100 {
+                // r = −∂L/∂q by central differences over ±0.9°.
+                let slope = (l[i + 1] - l[i - 1]) / (2.0 * step);
+                assert!(
+                    (r[i] + slope).abs() < 1e-5,
+                    "{muscle} at {i}: {} vs {}",
+                    r[i],
+                    -slope
+                );
+            }
+        }
+        // The biceps flexes the elbow and the triceps extends it; at 90°/s the biceps shortens at
+        // r q̇ (dL/dt = −r q̇).
+        let biceps = &results.muscles[0];
+        assert!(biceps.moment_arms[0].moment_arm[50] > 0.02);
+        assert!(results.muscles[1].moment_arms[0].moment_arm[50] < -0.01);
+        let q_dot = 90f64.to_radians();
+        for i in 10..90 {
+            let expected = -biceps.moment_arms[0].moment_arm[i] * q_dot;
+            assert!((biceps.velocity[i] - expected).abs() < 1e-9);
+        }
+        // Fibre and tendon lie along the path: l_MT = l_T + l_M cos α.
+        let (fibre, tendon) = (
+            table(&results, "FiberLength"),
+            table(&results, "TendonLength"),
+        );
+        let (l, f, t) = (
+            lengths.column("biceps").unwrap(),
+            fibre.column("biceps").unwrap(),
+            tendon.column("biceps").unwrap(),
+        );
+        for i in 0..l.len() {
+            assert!(t[i] + f[i] >= l[i] - 1e-12 && t[i] < l[i], "sample {i}");
+        }
+    }
+
+    #[test]
+    fn the_muscle_and_coordinate_lists_choose_the_columns_and_the_tables() {
+        let (model, motion) = elbow_flexion();
+        let mut tool = MuscleAnalysisTool::new(
+            model,
+            &motion,
+            "elbow.mot",
+            &MeasuredMotionSettings::default(),
+        )
+        .unwrap();
+        tool.set_muscle_list(&["triceps".into()]).unwrap();
+        tool.set_moment_arm_coordinate_list(&["elbow_flexion".into()])
+            .unwrap();
+        let results = tool.run(&mut |_| {}).unwrap();
+        let quantities: Vec<&str> = results.tables.iter().map(|t| t.quantity.as_str()).collect();
+        assert_eq!(
+            quantities,
+            [
+                "Length",
+                "FiberLength",
+                "TendonLength",
+                "Moment_elbow_flexion",
+                "MomentArm_elbow_flexion"
+            ]
+        );
+        assert!(results
+            .tables
+            .iter()
+            .all(|t| t.table.labels() == ["triceps"]));
+        let e = tool.set_muscle_list(&["deltoid".into()]).unwrap_err();
+        assert!(e.to_string().contains("'deltoid'"), "{e}");
+        tool.set_muscle_list(&["all".into()]).unwrap();
+        tool.set_compute_moments(false);
+        let results = tool.run(&mut |_| {}).unwrap();
+        assert_eq!(results.tables.len(), 3);
+        assert_eq!(results.tables[0].table.labels(), ["biceps", "triceps"]);
+    }
+
+    #[test]
+    fn tables_are_written_as_opensim_names_them_into_a_new_results_directory() {
+        let (model, motion) = elbow_flexion();
+        let mut tool = MuscleAnalysisTool::new(
+            model,
+            &motion,
+            "elbow.mot",
+            &MeasuredMotionSettings::default(),
+        )
+        .unwrap();
+        tool.set_compute_moments(false);
+        let dir = tempfile::tempdir().unwrap();
+        let results_directory = dir.path().join("results/muscles");
+        tool.set_results_directory(Some(results_directory.clone()));
+        let results = tool.run(&mut |_| {}).unwrap();
+        let files = tool.write(&results).unwrap();
+        let name = tool.name().to_string();
+        for (file, quantity) in files.iter().zip(["Length", "FiberLength", "TendonLength"]) {
+            assert_eq!(
+                file.path,
+                results_directory.join(format!("{name}_MuscleAnalysis_{quantity}.sto"))
+            );
+            assert!(file.path.is_file());
+        }
+    }
+
+    #[test]
+    fn a_setup_running_joint_reaction_is_refused_naming_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let setup = dir.path().join("setup.xml");
+        std::fs::write(
+            &setup,
+            "<OpenSimDocument><AnalyzeTool name=\"walk\"><AnalysisSet><objects>\
+             <JointReaction name=\"JR\"/></objects></AnalysisSet></AnalyzeTool></OpenSimDocument>",
+        )
+        .unwrap();
+        let e = MuscleAnalysisTool::from_setup_file(&setup).unwrap_err();
+        assert!(e.to_string().contains("<JointReaction>"), "{e}");
+    }
+}
