@@ -32,14 +32,22 @@ fn muscle_curves_with_no_arguments_writes_every_plot_and_its_samples() {
     assert!(o.status.success(), "{}", stderr(&o));
     let table = String::from_utf8_lossy(&o.stdout);
     for name in FIGURES {
-        let svg = read(&dir.path().join("muscle-curves").join(format!("{name}.svg")));
+        let svg = read(
+            &dir.path()
+                .join("borelli-output/muscle-curves")
+                .join(format!("{name}.svg")),
+        );
         assert!(svg.trim_start().starts_with("<svg"), "{name}.svg");
         assert!(
             svg.trim_end().ends_with("</svg>"),
             "{name}.svg is cut short"
         );
         assert!(svg.contains("<polyline"), "{name}.svg draws no curve");
-        let csv = read(&dir.path().join("muscle-curves").join(format!("{name}.csv")));
+        let csv = read(
+            &dir.path()
+                .join("borelli-output/muscle-curves")
+                .join(format!("{name}.csv")),
+        );
         assert!(csv.lines().count() > 20, "{name}.csv has too few samples");
         assert!(table.contains(&format!("{name}.svg")), "{table}");
     }
@@ -50,9 +58,15 @@ fn muscle_curves_with_no_arguments_writes_every_plot_and_its_samples() {
     ] {
         assert!(table.contains(text), "the summary lacks {text}:\n{table}");
     }
-    let fv = read(&dir.path().join("muscle-curves/force_velocity.svg"));
+    let fv = read(
+        &dir.path()
+            .join("borelli-output/muscle-curves/force_velocity.svg"),
+    );
     assert!(fv.contains("maximum power") && fv.contains("isometric"));
-    let pennation = read(&dir.path().join("muscle-curves/tendon_force_pennation.svg"));
+    let pennation = read(
+        &dir.path()
+            .join("borelli-output/muscle-curves/tendon_force_pennation.svg"),
+    );
     assert!(pennation.contains("Tendon force vs. pennation angle"));
     assert!(pennation.contains("maximal 90 N/cm²") && pennation.contains("concentric 24 N/cm²"));
 }
@@ -239,7 +253,7 @@ fn muscle_commands_name_the_bad_value() {
         assert!(!e.contains("panicked"), "{args:?}: {e}");
     }
     assert!(
-        !dir.path().join("muscle-curves").exists(),
+        !dir.path().join("borelli-output/muscle-curves").exists(),
         "a failed run writes nothing"
     );
 }

@@ -22,6 +22,7 @@ mod inverse_dynamics;
 mod inverse_kinematics;
 pub mod inverse_pose;
 pub mod muscle_analysis;
+pub mod muscle_curves;
 pub mod units;
 
 use std::fmt;
