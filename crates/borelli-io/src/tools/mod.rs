@@ -88,7 +88,7 @@ pub enum ToolError {
     Id(#[from] IdTrialError),
     /// A muscle analysis that cannot be prepared or run.
     #[error(transparent)]
-    MuscleAnalysis(#[from] muscle_analysis::MuscleAnalysisError),
+    MuscleAnalysis(Box<muscle_analysis::MuscleAnalysisError>),
     /// A result table that cannot be built.
     #[error(transparent)]
     Table(#[from] TableError),
@@ -106,4 +106,10 @@ pub enum ToolError {
     /// A value the tool cannot take.
     #[error("{0}")]
     Invalid(String),
+}
+
+impl From<muscle_analysis::MuscleAnalysisError> for ToolError {
+    fn from(e: muscle_analysis::MuscleAnalysisError) -> Self {
+        ToolError::MuscleAnalysis(Box::new(e))
+    }
 }

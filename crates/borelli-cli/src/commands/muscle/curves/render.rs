@@ -383,8 +383,8 @@ fn force_length(fl: &ForceLength, optimal: f64) -> Figure {
         ]);
     }
     let mut samples = CsvTable::new(headers);
-    for i in 0..l.len() {
-        let mut row: Vec<Cell> = vec![l[i].into(), (l[i] * optimal).into()];
+    for (i, &length) in l.iter().enumerate() {
+        let mut row: Vec<Cell> = vec![length.into(), (length * optimal).into()];
         for (a, p) in fl.active.iter().zip(&fl.passive) {
             row.extend([
                 a.values[i].into(),
@@ -574,8 +574,8 @@ fn activation(a: &ActivationResponse) -> Figure {
             .map(|r| format!("{}_activation", curve_set_key(&r.curves))),
     );
     let mut samples = CsvTable::new(headers);
-    for i in 0..t.len() {
-        let mut row: Vec<Cell> = vec![t[i].into(), a.excitation[i].into()];
+    for (i, &time) in t.iter().enumerate() {
+        let mut row: Vec<Cell> = vec![time.into(), a.excitation[i].into()];
         row.extend(a.runs.iter().map(|r| Cell::from(r.activation[i])));
         samples.push(row);
     }
@@ -734,9 +734,9 @@ fn recruitment(r: &Recruitment) -> Figure {
         "force",
         "force_fraction",
     ]);
-    for i in 0..u.len() {
+    for (i, &excitation) in u.iter().enumerate() {
         samples.push(vec![
-            u[i].into(),
+            excitation.into(),
             r.recruited_units[i].into(),
             (r.recruited_units[i] as f64 / n as f64).into(),
             r.force[i].into(),
@@ -819,9 +819,9 @@ fn moment_angle(m: &MomentAngle) -> Figure {
         headers.push(format!("{k}_moment_{moment_suffix}"));
     }
     let mut samples = CsvTable::new(headers);
-    for i in 0..x.len() {
+    for (i, &value) in x.iter().enumerate() {
         let mut row: Vec<Cell> = vec![
-            x[i].into(),
+            value.into(),
             m.muscle_tendon_length[i].into(),
             m.moment_arm[i].into(),
         ];
