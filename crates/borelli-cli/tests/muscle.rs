@@ -32,14 +32,22 @@ fn muscle_curves_with_no_arguments_writes_every_plot_and_its_samples() {
     assert!(o.status.success(), "{}", stderr(&o));
     let table = String::from_utf8_lossy(&o.stdout);
     for name in FIGURES {
-        let svg = read(&dir.path().join("muscle-curves").join(format!("{name}.svg")));
+        let svg = read(
+            &dir.path()
+                .join("borelli-output/muscle-curves")
+                .join(format!("{name}.svg")),
+        );
         assert!(svg.trim_start().starts_with("<svg"), "{name}.svg");
         assert!(
             svg.trim_end().ends_with("</svg>"),
             "{name}.svg is cut short"
         );
         assert!(svg.contains("<polyline"), "{name}.svg draws no curve");
-        let csv = read(&dir.path().join("muscle-curves").join(format!("{name}.csv")));
+        let csv = read(
+            &dir.path()
+                .join("borelli-output/muscle-curves")
+                .join(format!("{name}.csv")),
+        );
         assert!(csv.lines().count() > 20, "{name}.csv has too few samples");
         assert!(table.contains(&format!("{name}.svg")), "{table}");
     }
@@ -50,9 +58,15 @@ fn muscle_curves_with_no_arguments_writes_every_plot_and_its_samples() {
     ] {
         assert!(table.contains(text), "the summary lacks {text}:\n{table}");
     }
-    let fv = read(&dir.path().join("muscle-curves/force_velocity.svg"));
+    let fv = read(
+        &dir.path()
+            .join("borelli-output/muscle-curves/force_velocity.svg"),
+    );
     assert!(fv.contains("maximum power") && fv.contains("isometric"));
-    let pennation = read(&dir.path().join("muscle-curves/tendon_force_pennation.svg"));
+    let pennation = read(
+        &dir.path()
+            .join("borelli-output/muscle-curves/tendon_force_pennation.svg"),
+    );
     assert!(pennation.contains("Tendon force vs. pennation angle"));
     assert!(pennation.contains("maximal 90 N/cm²") && pennation.contains("concentric 24 N/cm²"));
 }
@@ -134,7 +148,10 @@ fn muscle_analyze_elbow_biceps_shortens_monotonically_as_the_elbow_flexes() {
         ],
     );
     let v = json(&o);
-    let csv = read(&dir.path().join("muscle-analysis/muscle_analysis.csv"));
+    let csv = read(
+        &dir.path()
+            .join("borelli-output/muscle-analyze/muscle_analysis.csv"),
+    );
     let angle = column(&csv, "elbow_flexion_deg");
     let length = column(&csv, "biceps_length_m");
     assert_eq!(angle.len(), 101);
@@ -166,21 +183,24 @@ fn muscle_analyze_elbow_biceps_shortens_monotonically_as_the_elbow_flexes() {
         triceps[1..].iter().all(|&r| r < 0.0),
         "the triceps extends it"
     );
-    let force = column(&csv, "biceps_thelen2003_tendon_force_N");
+    let force = column(&csv, "biceps_thelen2003_tendon_force_n");
     assert!(force.iter().all(|&f| f.is_finite() && f >= 0.0));
     assert!(csv
         .lines()
         .next()
         .unwrap()
         .contains("biceps_thelen2003_fibre_length_m"));
-    let triceps_force = column(&csv, "triceps_thelen2003_tendon_force_N");
+    let triceps_force = column(&csv, "triceps_thelen2003_tendon_force_n");
     assert!(triceps_force.iter().all(|&f| f.is_finite() && f >= 0.0));
     let muscles = v["muscles"].as_array().unwrap();
-    assert_eq!(muscles[0]["hill_parameters"], true);
+    assert_eq!(muscles[0]["physiology"], true);
     assert_eq!(muscles[1]["name"], "triceps");
-    assert_eq!(muscles[1]["hill_parameters"], true);
+    assert_eq!(muscles[1]["physiology"], true);
     for file in ["muscle_lengths.svg", "moment_arms.svg", "tendon_forces.svg"] {
-        assert!(read(&dir.path().join("muscle-analysis").join(file)).contains("<polyline"));
+        assert!(
+            read(&dir.path().join("borelli-output/muscle-analyze").join(file))
+                .contains("<polyline")
+        );
     }
 }
 
@@ -233,7 +253,7 @@ fn muscle_commands_name_the_bad_value() {
         assert!(!e.contains("panicked"), "{args:?}: {e}");
     }
     assert!(
-        !dir.path().join("muscle-curves").exists(),
+        !dir.path().join("borelli-output/muscle-curves").exists(),
         "a failed run writes nothing"
     );
 }
