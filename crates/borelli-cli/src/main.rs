@@ -7,6 +7,7 @@ mod animation;
 mod c3d_arg;
 mod commands;
 mod coordinates;
+mod flags;
 mod model_arg;
 mod output;
 mod parse;

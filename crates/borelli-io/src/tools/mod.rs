@@ -17,6 +17,8 @@ pub mod coordinates;
 mod inverse_dynamics;
 mod inverse_kinematics;
 pub mod inverse_pose;
+pub mod loads;
+pub mod muscle_method;
 pub mod units;
 
 use std::fmt;
