@@ -240,7 +240,10 @@ fn the_notesbook_elbow_study_switches_roles_once_with_every_tension_at_least_the
     for m in ["biceps", "triceps"] {
         assert!(f(&v["peaks"][format!("{m} tension")]["min"]) >= 80.0 - 1e-6);
     }
-    assert!(dir.path().join("borelli-output/statics.csv").is_file());
+    assert!(dir
+        .path()
+        .join("borelli-output/statics/statics.csv")
+        .is_file());
 }
 
 #[test]

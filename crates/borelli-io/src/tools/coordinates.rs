@@ -2,6 +2,7 @@
 //! against its names, ranges, locks and couplers, with what a user should know as notes.
 
 use borelli_core::model::{Coordinate, CoordinateId, Model};
+use borelli_core::motion::{JointTrajectory, TrajectorySpec};
 
 use super::units::{to_user, unit};
 use super::{Note, ToolError};
@@ -136,6 +137,50 @@ pub fn set_rates(
         out[c.v_index] = *value;
     }
     Ok(notes)
+}
+
+/// `spec` on `model`: the trajectory and the coordinates it drives, in the spec's order, with a
+/// note for every end outside its coordinate's range and every locked coordinate it moves.
+/// Unknown names, quaternion rotations and coupled coordinates are errors.
+pub fn resolve_trajectory(
+    model: &Model,
+    spec: &TrajectorySpec,
+) -> Result<(JointTrajectory, Vec<CoordinateId>, Vec<Note>), ToolError> {
+    let mut moving = Vec::new();
+    let mut notes = Vec::new();
+    for c in &spec.coordinates {
+        let id = find_coordinate(model, &c.name)?;
+        q_index(model, id)?;
+        if let Some(k) = model.coupler_of(id) {
+            return Err(ToolError::Invalid(format!(
+                "coordinate '{}' follows a coordinate coupler ('{}') in model '{}' and cannot be \
+                 driven by a trajectory",
+                c.name,
+                model.couplers()[k].name,
+                model.name()
+            )));
+        }
+        let coord = model.coordinate(id);
+        for v in [c.start, c.end] {
+            let value = match coord.kind {
+                borelli_core::model::CoordinateKind::Rotational => v.to_radians(),
+                borelli_core::model::CoordinateKind::Translational => v,
+            };
+            notes.extend(range_note(coord, value));
+        }
+        if coord.locked {
+            notes.push(Note(format!(
+                "{} is locked in model '{}'; moved anyway",
+                c.name,
+                model.name()
+            )));
+        }
+        moving.push(id);
+    }
+    let trajectory = spec
+        .resolve(model)
+        .map_err(|e| ToolError::Invalid(format!("the trajectory {spec}: {e}")))?;
+    Ok((trajectory, moving, notes))
 }
 
 #[cfg(test)]

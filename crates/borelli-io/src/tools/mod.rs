@@ -19,6 +19,7 @@ mod inverse_kinematics;
 pub mod inverse_pose;
 pub mod loads;
 pub mod muscle_method;
+pub mod statics;
 pub mod units;
 
 use std::fmt;
@@ -95,6 +96,15 @@ pub enum ToolError {
         /// What it lacks (`<model_file>`).
         what: &'static str,
     },
+    /// A statics or muscle-force problem that cannot be set up or solved.
+    #[error(transparent)]
+    Statics(#[from] borelli_core::statics::StaticsError),
+    /// Kinematics that cannot be computed (sizes, non-finite coordinates).
+    #[error(transparent)]
+    Kinematics(#[from] borelli_core::kinematics::KinematicsError),
+    /// A motion that cannot be built or sampled.
+    #[error(transparent)]
+    Motion(#[from] borelli_core::motion::MotionError),
     /// A value the tool cannot take.
     #[error("{0}")]
     Invalid(String),
