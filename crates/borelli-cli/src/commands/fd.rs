@@ -25,7 +25,6 @@ use borelli_core::spatial::Vec3;
 use clap::{Args, ValueEnum};
 use serde_json::{json, Map, Value};
 
-use super::id::{apply_rates, resolve_loads};
 use crate::animation::{self, Animation, Skeleton};
 use crate::coordinates::{self, to_user, unit};
 use crate::model_arg::{end_point, names, ModelArgs};
@@ -295,7 +294,10 @@ pub fn run(args: &FdArgs, global: &GlobalArgs) -> Result<()> {
         global.note(w);
     }
     let mut v = vec![0.0; model.nv()];
-    apply_rates(&model, &mut v, &args.speed, "--speed", global)?;
+    let speeds = crate::coordinates::to_model_units(&model, &args.speed);
+    let speed_notes = borelli_io::tools::coordinates::set_rates(&model, &mut v, &speeds, "speed")
+        .context("--speed")?;
+    crate::output::notes(global, &speed_notes);
     let mut torques = vec![0.0; model.nv()];
     let mut seen: Vec<&str> = Vec::new();
     for (name, value) in &args.torque {
@@ -333,7 +335,17 @@ pub fn run(args: &FdArgs, global: &GlobalArgs) -> Result<()> {
         }
         tensions[m.0] = *value;
     }
-    let loads = resolve_loads(&model, &args.loads)?;
+    let point_loads: Vec<borelli_io::tools::loads::PointLoad> = args
+        .loads
+        .iter()
+        .map(|(point, [fx, fy, fz])| {
+            borelli_io::tools::loads::PointLoad::force(
+                point,
+                borelli_core::spatial::Vec3::new(*fx, *fy, *fz),
+            )
+        })
+        .collect();
+    let loads = borelli_io::tools::loads::resolve_loads(&model, &point_loads).context("--load")?;
     let mut muscles = muscle_setup(args, &model)?;
     let step = args.step.unwrap_or(match args.integrator {
         IntegratorArg::Rk4 => Rk4Settings::default().step,

@@ -43,11 +43,6 @@ impl LoadArgs {
         });
         forces.chain(local).chain(couples).collect()
     }
-
-    /// Whether any load is given (gravity aside).
-    pub fn is_empty(&self) -> bool {
-        self.loads.is_empty() && self.local_loads.is_empty() && self.couples.is_empty()
-    }
 }
 
 /// Parses `POINT=MZ` or `POINT=MX,MY,MZ` (clap value parser).

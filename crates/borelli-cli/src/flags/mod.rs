@@ -2,11 +2,11 @@
 //! unit and one help text everywhere. A command flattens the groups it needs
 //! (`#[command(flatten)]`) and turns them into the library's SI inputs with their methods.
 //!
-//! - [`coordinates`]: `--set` ([`PoseArgs`]), with `--speed` ([`StateArgs`]), with
+//! - [`coordinates`]: `--set` ([`PoseArgs`]), with `--speed` ([`coordinates::StateArgs`]), with
 //!   `--acceleration` ([`DynamicStateArgs`]).
 //! - [`loads`]: `--load`, `--local-load`, `--couple`, `--no-gravity` ([`LoadArgs`]).
 //! - [`muscle_method`]: `--method`, `--muscle`, `--antagonist-tension`, `--exponent`,
-//!   `--contraction` ([`MuscleMethodArgs`]).
+//!   `--contraction` ([`MuscleMethodArgs`], [`muscle_method::ContractionArg`]).
 //! - [`trajectory`]: `--trajectory`, `--samples` ([`TrajectoryArgs`]).
 
 pub mod coordinates;
@@ -14,7 +14,7 @@ pub mod loads;
 pub mod muscle_method;
 pub mod trajectory;
 
-pub use coordinates::{DynamicStateArgs, PoseArgs, StateArgs};
+pub use coordinates::{DynamicStateArgs, PoseArgs};
 pub use loads::LoadArgs;
-pub use muscle_method::{ContractionArg, MethodArg, MuscleMethodArgs};
+pub use muscle_method::{MethodArg, MuscleMethodArgs};
 pub use trajectory::TrajectoryArgs;

@@ -9,11 +9,15 @@
 //!   (`<InverseDynamicsTool>`).
 //!
 //! Beside them, the studies every front-end runs on a model, each returning a typed,
-//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets). Their
-//! state is given by coordinate names ([`coordinates`]); their serialized results give angles in
-//! degrees under names that say so ([`units`]).
+//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets), [`statics`]
+//! (muscle tensions or joint torques in a pose and along a motion, the NotesBook's studies) and
+//! [`dynamics`] (inverse dynamics in a state and along a synthetic motion, with the muscle
+//! methods). Their loads are given by point name ([`loads`]), their muscle methods by muscle name
+//! ([`muscle_method`]), their state by coordinate names ([`coordinates`]); their serialized
+//! results give angles in degrees under names that say so ([`units`]).
 
 pub mod coordinates;
+pub mod dynamics;
 mod inverse_dynamics;
 mod inverse_kinematics;
 pub mod inverse_pose;

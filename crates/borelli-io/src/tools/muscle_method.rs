@@ -85,6 +85,18 @@ impl MuscleMethod {
         }))
     }
 
+    /// Its name as `--method` takes it (`single`, `pinv`, `static-opt`).
+    pub fn short_name(&self) -> &'static str {
+        match self {
+            MuscleMethod::Torques => "torques",
+            MuscleMethod::Single { .. } => "single",
+            MuscleMethod::Pinv => "pinv",
+            MuscleMethod::Nnls => "nnls",
+            MuscleMethod::Pretension { .. } => "pretension",
+            MuscleMethod::StaticOpt { .. } => "static-opt",
+        }
+    }
+
     /// The method in words, for a report's header.
     pub fn label(&self) -> String {
         match self {

@@ -843,6 +843,18 @@ pub enum MotionEvent {
     },
 }
 
+impl MotionEvent {
+    /// The event in words.
+    pub fn message(&self) -> &str {
+        match self {
+            MotionEvent::NegativeTension { message, .. }
+            | MotionEvent::RoleSwitch { message, .. }
+            | MotionEvent::Singular { message, .. }
+            | MotionEvent::AboveCapacity { message, .. } => message,
+        }
+    }
+}
+
 /// The range of a quantity over a motion.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Peak {
@@ -1168,7 +1180,7 @@ fn at(model: &Model, t: f64, q: &[f64]) -> String {
     )
 }
 
-fn motion_event(
+pub(super) fn motion_event(
     model: &Model,
     e: &PseudostaticsEvent,
     antagonist_tension: Option<f64>,
