@@ -339,3 +339,39 @@ fn fd_reports_peak_point_accelerations_against_the_tolerance_table() {
     assert!(tip["peak_g"].as_f64().unwrap() > 0.0);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Inverse dynamics along a motion writes into borelli-output/id, names the files a rerun
+/// replaces, reports the role switch of the pre-tension method as an event, and its `--format
+/// csv` is one table at full precision.
+#[test]
+fn id_along_a_motion_writes_into_its_own_folder_and_reports_events() {
+    let tmp = tempfile::tempdir().unwrap();
+    let args = [
+        "id",
+        "--trajectory",
+        "cycloidal:elbow_flexion=10..145:0.5s",
+        "--samples",
+        "21",
+        "--load",
+        "hand_tip=0,-22.24",
+        "--method",
+        "pretension",
+        "--antagonist-tension",
+        "80",
+    ];
+    let first = borelli_in(tmp.path(), &args);
+    assert!(first.status.success(), "{}", stderr(&first));
+    assert!(tmp.path().join("borelli-output/id/id.csv").is_file());
+    let second = borelli_in(tmp.path(), &args);
+    assert!(stderr(&second).contains("replaced"), "{}", stderr(&second));
+    let mut with_json = args.to_vec();
+    with_json.extend(["--format", "json"]);
+    let v = json(&borelli_in(tmp.path(), &with_json));
+    assert_eq!(v["events"][0]["kind"], "role_switch");
+    let mut with_csv = args.to_vec();
+    with_csv.extend(["--format", "csv"]);
+    let o = borelli_in(tmp.path(), &with_csv);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(text.lines().count(), 22, "a header and one row per sample");
+    assert!(!text.contains('#'), "one table, no titles");
+}

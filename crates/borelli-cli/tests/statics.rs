@@ -348,3 +348,44 @@ fn segment_axes_loads_turn_with_the_segment_and_couples_add_to_the_joint_torque(
         panic!("torque or reaction missing in {text}");
     }
 }
+
+/// A motion's files go to borelli-output/statics, apart from the other commands' files; a rerun
+/// says which files it replaced, and the CSV keeps every digit.
+#[test]
+fn a_motion_writes_into_its_own_folder_and_a_rerun_names_the_files_it_replaces() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = [
+        "statics",
+        "--trajectory",
+        "cycloidal:elbow_flexion=10..145:1s",
+        "--samples",
+        "5",
+        "--load",
+        "hand_tip=0,-22.24",
+        "--method",
+        "pinv",
+    ];
+    let first = borelli_in(dir.path(), &args);
+    assert!(first.status.success(), "{}", stderr(&first));
+    assert!(!stderr(&first).contains("replaced"), "{}", stderr(&first));
+    let csv =
+        std::fs::read_to_string(dir.path().join("borelli-output/statics/statics.csv")).unwrap();
+    let last = csv.lines().last().unwrap();
+    // Full precision: more than the six decimals of a rounded table.
+    assert!(
+        last.split(',')
+            .any(|c| c.split('.').nth(1).is_some_and(|d| d.len() > 6)),
+        "{last}"
+    );
+    let second = borelli_in(dir.path(), &args);
+    assert!(
+        stderr(&second).contains("replaced 4 earlier files"),
+        "{}",
+        stderr(&second)
+    );
+    let mut with_json = args.to_vec();
+    with_json.extend(["--format", "json", "--quiet"]);
+    let v = json(&borelli_in(dir.path(), &with_json));
+    assert_eq!(v["files"][0]["replaced"], true);
+    assert_eq!(v["series"]["time_s"].as_array().unwrap().len(), 5);
+}

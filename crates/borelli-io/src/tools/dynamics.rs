@@ -52,9 +52,6 @@ pub struct NamedState {
     pub accelerations: Vec<(String, f64)>,
 }
 
-/// A load as inverse dynamics reports it.
-pub type LoadValues = LoadSummary;
-
 /// A coordinate's state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CoordinateMotion {
@@ -169,7 +166,7 @@ pub struct StateDynamics {
     /// The model's gravity, m/s², ground axes.
     pub gravity_m_s2: [f64; 3],
     /// The loads as applied.
-    pub loads: Vec<LoadValues>,
+    pub loads: Vec<LoadSummary>,
     /// The state.
     pub coordinates: StateCoordinates,
     /// Generalized forces an actuator at each coordinate supplies (RNEA).
@@ -219,7 +216,6 @@ struct Solved {
     muscles: Option<MuscleForceSolution>,
 }
 
-#[allow(clippy::too_many_arguments)]
 fn solve(
     model: &Model,
     data: &mut Data,
