@@ -11,18 +11,25 @@
 //!   measured motion (`<AnalyzeTool>` with a `<MuscleAnalysis>`).
 //!
 //! Beside them, the studies every front-end runs on a model, each returning a typed,
-//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets),
-//! [`muscle_analysis::analyse_motion`] (a model's muscles along a synthetic motion),
-//! [`muscle_curves`] (the curves of a Hill-type muscle). Their
-//! state is given by coordinate names ([`coordinates`]); their serialized results give angles in
-//! degrees under names that say so ([`units`]).
+//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets), [`statics`]
+//! (muscle tensions or joint torques in a pose and along a motion, the NotesBook's studies),
+//! [`dynamics`] (inverse dynamics in a state and along a synthetic motion, with the muscle
+//! methods), [`muscle_analysis::analyse_motion`] (a model's muscles along a synthetic motion) and
+//! [`muscle_curves`] (the curves of a Hill-type muscle). Their loads are given by point name
+//! ([`loads`]), their muscle methods by muscle name ([`muscle_method`]), their state by coordinate
+//! names ([`coordinates`]); their serialized results give angles in degrees under names that say
+//! so ([`units`]).
 
 pub mod coordinates;
+pub mod dynamics;
 mod inverse_dynamics;
 mod inverse_kinematics;
 pub mod inverse_pose;
+pub mod loads;
 pub mod muscle_analysis;
 pub mod muscle_curves;
+pub mod muscle_method;
+pub mod statics;
 pub mod units;
 
 use std::fmt;
@@ -103,6 +110,15 @@ pub enum ToolError {
         /// What it lacks (`<model_file>`).
         what: &'static str,
     },
+    /// A statics or muscle-force problem that cannot be set up or solved.
+    #[error(transparent)]
+    Statics(#[from] borelli_core::statics::StaticsError),
+    /// Kinematics that cannot be computed (sizes, non-finite coordinates).
+    #[error(transparent)]
+    Kinematics(#[from] borelli_core::kinematics::KinematicsError),
+    /// A motion that cannot be built or sampled.
+    #[error(transparent)]
+    Motion(#[from] borelli_core::motion::MotionError),
     /// A value the tool cannot take.
     #[error("{0}")]
     Invalid(String),
