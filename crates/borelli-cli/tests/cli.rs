@@ -657,3 +657,58 @@ fn a_bad_model_file_is_explained_once() {
     assert_eq!(e.matches("mass -1 kg").count(), 1, "{e}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `model export --format json` printed the TOML model file.
+#[test]
+fn model_export_as_json_prints_the_model_file_as_json() {
+    let o = borelli(&["model", "export", "notesbook-elbow", "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["name"], "notesbook-elbow-male");
+    assert_eq!(v["bodies"][1]["mass"], 1.696);
+    let o = borelli(&["model", "export", "notesbook-elbow", "--format", "csv"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("--format json"), "{}", stderr(&o));
+}
+
+/// `model export` wrote the built-in's display label (`notesbook-arm (female)`) as the model's
+/// name; a model file exported again must give the same text.
+#[test]
+fn an_exported_model_file_exports_again_to_the_same_text() {
+    let dir = tempfile::tempdir().unwrap();
+    let first = dir.path().join("first.toml");
+    let o = borelli(&[
+        "model",
+        "export",
+        "notesbook-arm",
+        "--subject",
+        "female",
+        "--output",
+        first.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["model"], "notesbook-arm-female");
+    assert_eq!(v["files"][0]["replaced"], false);
+    let text = std::fs::read_to_string(&first).unwrap();
+    assert!(text.contains("name = \"notesbook-arm-female\""), "{text}");
+    let o = borelli(&["model", "export", first.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), text);
+    let o = borelli(&[
+        "model",
+        "export",
+        first.to_str().unwrap(),
+        "--name",
+        "jane-arm",
+        "--output",
+        first.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("replaced"), "{}", stderr(&o));
+    assert!(std::fs::read_to_string(&first)
+        .unwrap()
+        .contains("name = \"jane-arm\""));
+}

@@ -6,7 +6,7 @@
 
 mod render;
 
-pub use render::{files_table, note_replaced, print, Cell, CsvTable, Render};
+pub use render::{files_table, note_replaced, print, print_text, Cell, CsvTable, Render};
 
 use std::fs;
 use std::io::{self, IsTerminal, Write};

@@ -104,9 +104,17 @@ impl CsvTable {
 
 /// Prints `result` on stdout in the format of `global`.
 pub fn print(result: &impl Render, global: &GlobalArgs) -> Result<()> {
-    let stdout = io::stdout();
-    let mut out = stdout.lock();
-    write(result, global.format, &mut out)
+    print_with(|out| write(result, global.format, out))
+}
+
+/// Prints `text` on stdout as it is (a model file).
+pub fn print_text(text: &str) -> Result<()> {
+    print_with(|out| out.write_all(text.as_bytes()))
+}
+
+fn print_with(write: impl FnOnce(&mut io::StdoutLock<'static>) -> io::Result<()>) -> Result<()> {
+    let mut out = io::stdout().lock();
+    write(&mut out)
         .and_then(|()| out.flush())
         .or_else(|e| {
             // A closed pipe (`borelli … | head`) is not an error of ours.

@@ -289,6 +289,17 @@ impl Model {
     pub fn name(&self) -> &str {
         &self.name
     }
+    /// The same model under another name (a built-in model written as a model file of its own).
+    ///
+    /// ```
+    /// use borelli_core::models::notesbook_arm::{notesbook_arm, NotesbookSubject};
+    /// let arm = notesbook_arm(NotesbookSubject::AdultFemale).with_name("jane-arm");
+    /// assert_eq!(arm.name(), "jane-arm");
+    /// ```
+    pub fn with_name(mut self, name: impl Into<String>) -> Self {
+        self.name = name.into();
+        self
+    }
     /// Gravity in the ground frame, m/s² (default `(0, −9.81, 0)`: +Y superior).
     pub fn gravity(&self) -> Vec3 {
         self.gravity

@@ -9,7 +9,9 @@
 //!   (`<InverseDynamicsTool>`).
 //!
 //! Beside them, the studies every front-end runs on a model, each returning a typed,
-//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets). Their
+//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets),
+//! [`model_info`] (what a model holds, its mobility, the built-in models) and [`model_export`]
+//! (a model as a model file of its own). Their
 //! state is given by coordinate names ([`coordinates`]); their serialized results give angles in
 //! degrees under names that say so ([`units`]).
 
@@ -17,6 +19,8 @@ pub mod coordinates;
 mod inverse_dynamics;
 mod inverse_kinematics;
 pub mod inverse_pose;
+pub mod model_export;
+pub mod model_info;
 pub mod units;
 
 use std::fmt;
