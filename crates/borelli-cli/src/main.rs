@@ -35,7 +35,7 @@ use crate::output::GlobalArgs;
   borelli dynamics-check whole-body
   borelli anatomy muscles --joint knee --action flexion
   borelli anatomy range-of-motion elbow
-  borelli anthropometry --sex male --height 1.78 --mass 75 --segment forearm
+  borelli anthropometry --subject male --height 1.78 --mass 75 --segment forearm
   borelli convert walk.c3d --c3d-axes x:-90")]
 struct Cli {
     #[command(flatten)]

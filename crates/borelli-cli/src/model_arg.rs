@@ -138,7 +138,7 @@ pub fn built_in_list() -> String {
     let mut s = String::from("built-in models:");
     for m in &BUILT_IN_MODELS {
         let subjects = match (m.scaled, m.has_female) {
-            (true, _) => " (--sex male|female, --height, --mass)",
+            (true, _) => " (--subject male|female, --height, --mass)",
             (false, true) => " (--subject male|female)",
             _ => "",
         };

@@ -349,7 +349,8 @@ fn which_muscles_flex_the_knee_is_one_command() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v = json(&o);
-    let ids: Vec<&str> = v[0]["muscles"]
+    assert_eq!(v["joint"], "knee");
+    let ids: Vec<&str> = v["movements"][0]["muscles"]
         .as_array()
         .unwrap()
         .iter()
@@ -366,7 +367,7 @@ fn the_normal_elbow_range_is_one_command() {
     let o = borelli(&["anatomy", "range-of-motion", "elbow", "--format", "json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v = json(&o);
-    let flexion = v
+    let flexion = v["ranges"]
         .as_array()
         .unwrap()
         .iter()
@@ -711,4 +712,36 @@ fn an_exported_model_file_exports_again_to_the_same_text() {
     assert!(std::fs::read_to_string(&first)
         .unwrap()
         .contains("name = \"jane-arm\""));
+}
+
+/// `anthropometry` took `--sex` but not the `--subject` the model commands take, and needed a
+/// height and a mass.
+#[test]
+fn anthropometry_takes_the_model_commands_subject_flags_and_defaults() {
+    let o = borelli(&[
+        "anthropometry",
+        "--subject",
+        "female",
+        "--segment",
+        "thigh",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["sex"], "female");
+    assert_abs_diff_eq!(v["height_m"].as_f64().unwrap(), 1.735);
+    assert_abs_diff_eq!(v["mass_kg"].as_f64().unwrap(), 61.9);
+    let o = borelli(&[
+        "model",
+        "info",
+        "two-link-leg",
+        "--sex",
+        "female",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = borelli(&["model", "info", "notesbook-leg"]);
+    assert!(stderr(&o).contains("(--subject male|female, --height, --mass)"));
 }

@@ -10,11 +10,15 @@
 //!
 //! Beside them, the studies every front-end runs on a model, each returning a typed,
 //! serializable result: [`inverse_pose`] (a pose that meets point and angle targets),
-//! [`model_info`] (what a model holds, its mobility, the built-in models) and [`model_export`]
-//! (a model as a model file of its own). Their
+//! [`model_info`] (what a model holds, its mobility, the built-in models), [`model_export`]
+//! (a model as a model file of its own), and the anatomy data as values: [`anatomy`] (joints,
+//! ranges of motion, muscles, accelerations) and [`anthropometry`] (segments scaled to a
+//! subject). Their
 //! state is given by coordinate names ([`coordinates`]); their serialized results give angles in
 //! degrees under names that say so ([`units`]).
 
+pub mod anatomy;
+pub mod anthropometry;
 pub mod coordinates;
 mod inverse_dynamics;
 mod inverse_kinematics;
