@@ -272,3 +272,28 @@ fn malformed_c3d_files_are_errors_naming_the_file() {
         let _ = read_c3d_bytes(&good[..end], "cut.c3d", &C3dSettings::default());
     }
 }
+
+#[test]
+fn converting_the_walk_writes_its_trc_and_grf_mot_and_says_what_it_replaced() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some((c3d, trc, _)) = walk_c3d(dir.path(), Storage::Float) else {
+        return;
+    };
+    let out = dir.path().join("converted");
+    let (first, notes) =
+        borelli_io::tools::c3d_conversion::convert_c3d(&c3d, Some(&out), &z_up()).unwrap();
+    assert!(notes.is_empty(), "{notes:?}");
+    assert_eq!(first.force_platforms, 2);
+    // Marker 3 is lost in two frames.
+    assert_eq!(first.missing_marker_positions, 2);
+    assert_eq!(first.marker_file, out.join("walk.trc"));
+    assert_eq!(first.ground_reactions_file, Some(out.join("walk_grf.mot")));
+    let written = read_trc_file(&first.marker_file).unwrap();
+    let original = read_trc_file(&trc).unwrap();
+    assert_eq!(written.frame_count(), original.frame_count());
+    assert_eq!(first.frames, original.frame_count());
+    assert!(first.files.iter().all(|f| !f.replaced));
+    let (again, _) =
+        borelli_io::tools::c3d_conversion::convert_c3d(&c3d, Some(&out), &z_up()).unwrap();
+    assert!(again.files.iter().all(|f| f.replaced));
+}

@@ -13,12 +13,13 @@
 //! [`model_info`] (what a model holds, its mobility, the built-in models), [`model_export`]
 //! (a model as a model file of its own), and the anatomy data as values: [`anatomy`] (joints,
 //! ranges of motion, muscles, accelerations) and [`anthropometry`] (segments scaled to a
-//! subject). Their
+//! subject); and [`c3d_conversion`] (a C3D file as OpenSim's `.trc` and GRF `.mot`). Their
 //! state is given by coordinate names ([`coordinates`]); their serialized results give angles in
 //! degrees under names that say so ([`units`]).
 
 pub mod anatomy;
 pub mod anthropometry;
+pub mod c3d_conversion;
 pub mod coordinates;
 mod inverse_dynamics;
 mod inverse_kinematics;
