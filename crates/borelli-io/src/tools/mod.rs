@@ -13,7 +13,8 @@
 //! [`model_info`] (what a model holds, its mobility, the built-in models), [`model_export`]
 //! (a model as a model file of its own), and the anatomy data as values: [`anatomy`] (joints,
 //! ranges of motion, muscles, accelerations) and [`anthropometry`] (segments scaled to a
-//! subject); and [`c3d_conversion`] (a C3D file as OpenSim's `.trc` and GRF `.mot`). Their
+//! subject); [`c3d_conversion`] (a C3D file as OpenSim's `.trc` and GRF `.mot`); and
+//! [`notesbook_examples`] (the NotesBook's worked examples checked against the book). Their
 //! state is given by coordinate names ([`coordinates`]); their serialized results give angles in
 //! degrees under names that say so ([`units`]).
 
@@ -26,6 +27,7 @@ mod inverse_kinematics;
 pub mod inverse_pose;
 pub mod model_export;
 pub mod model_info;
+pub mod notesbook_examples;
 pub mod units;
 
 use std::fmt;
