@@ -214,7 +214,7 @@ tour!(
     anthropometry,
     [
         "anthropometry",
-        "--sex",
+        "--subject",
         "male",
         "--height",
         "1.78",

@@ -208,7 +208,12 @@ impl fmt::Display for AccelerationPlacement {
 pub enum ToleranceError {
     /// The acceleration is NaN or infinite.
     #[error("acceleration {value} {unit} is not finite")]
-    NotFinite { value: f64, unit: &'static str },
+    NotFinite {
+        /// The value given.
+        value: f64,
+        /// `m/s²` or `g`.
+        unit: &'static str,
+    },
 }
 
 /// Places an acceleration of `value` m/s² (its magnitude; the sign is ignored) against Norton's
