@@ -349,7 +349,8 @@ fn which_muscles_flex_the_knee_is_one_command() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v = json(&o);
-    let ids: Vec<&str> = v[0]["muscles"]
+    assert_eq!(v["joint"], "knee");
+    let ids: Vec<&str> = v["movements"][0]["muscles"]
         .as_array()
         .unwrap()
         .iter()
@@ -366,7 +367,7 @@ fn the_normal_elbow_range_is_one_command() {
     let o = borelli(&["anatomy", "range-of-motion", "elbow", "--format", "json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v = json(&o);
-    let flexion = v
+    let flexion = v["ranges"]
         .as_array()
         .unwrap()
         .iter()
@@ -656,4 +657,91 @@ fn a_bad_model_file_is_explained_once() {
     let e = String::from_utf8_lossy(&o.stderr);
     assert_eq!(e.matches("mass -1 kg").count(), 1, "{e}");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `model export --format json` printed the TOML model file.
+#[test]
+fn model_export_as_json_prints_the_model_file_as_json() {
+    let o = borelli(&["model", "export", "notesbook-elbow", "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["name"], "notesbook-elbow-male");
+    assert_eq!(v["bodies"][1]["mass"], 1.696);
+    let o = borelli(&["model", "export", "notesbook-elbow", "--format", "csv"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("--format json"), "{}", stderr(&o));
+}
+
+/// `model export` wrote the built-in's display label (`notesbook-arm (female)`) as the model's
+/// name; a model file exported again must give the same text.
+#[test]
+fn an_exported_model_file_exports_again_to_the_same_text() {
+    let dir = tempfile::tempdir().unwrap();
+    let first = dir.path().join("first.toml");
+    let o = borelli(&[
+        "model",
+        "export",
+        "notesbook-arm",
+        "--subject",
+        "female",
+        "--output",
+        first.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["model"], "notesbook-arm-female");
+    assert_eq!(v["files"][0]["replaced"], false);
+    let text = std::fs::read_to_string(&first).unwrap();
+    assert!(text.contains("name = \"notesbook-arm-female\""), "{text}");
+    let o = borelli(&["model", "export", first.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), text);
+    let o = borelli(&[
+        "model",
+        "export",
+        first.to_str().unwrap(),
+        "--name",
+        "jane-arm",
+        "--output",
+        first.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("replaced"), "{}", stderr(&o));
+    assert!(std::fs::read_to_string(&first)
+        .unwrap()
+        .contains("name = \"jane-arm\""));
+}
+
+/// `anthropometry` took `--sex` but not the `--subject` the model commands take, and needed a
+/// height and a mass.
+#[test]
+fn anthropometry_takes_the_model_commands_subject_flags_and_defaults() {
+    let o = borelli(&[
+        "anthropometry",
+        "--subject",
+        "female",
+        "--segment",
+        "thigh",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["sex"], "female");
+    assert_abs_diff_eq!(v["height_m"].as_f64().unwrap(), 1.735);
+    assert_abs_diff_eq!(v["mass_kg"].as_f64().unwrap(), 61.9);
+    let o = borelli(&[
+        "model",
+        "info",
+        "two-link-leg",
+        "--sex",
+        "female",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = borelli(&["model", "info", "notesbook-leg"]);
+    assert!(stderr(&o).contains("(--subject male|female, --height, --mass)"));
 }

@@ -11,24 +11,39 @@
 //!   measured motion (`<AnalyzeTool>` with a `<MuscleAnalysis>`).
 //!
 //! Beside them, the studies every front-end runs on a model, each returning a typed,
-//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets), [`statics`]
-//! (muscle tensions or joint torques in a pose and along a motion, the NotesBook's studies),
-//! [`dynamics`] (inverse dynamics in a state and along a synthetic motion, with the muscle
-//! methods), [`muscle_analysis::analyse_motion`] (a model's muscles along a synthetic motion) and
-//! [`muscle_curves`] (the curves of a Hill-type muscle). Their loads are given by point name
-//! ([`loads`]), their muscle methods by muscle name ([`muscle_method`]), their state by coordinate
-//! names ([`coordinates`]); their serialized results give angles in degrees under names that say
-//! so ([`units`]).
+//! serializable result, with its notes as values:
+//! - [`inverse_pose`]: a pose that meets point and angle targets;
+//! - [`statics`]: muscle tensions or joint torques in a pose and along a motion, the NotesBook's
+//!   studies; [`dynamics`]: inverse dynamics in a state and along a synthetic motion, with the
+//!   muscle methods;
+//! - [`muscle_analysis::analyse_motion`]: a model's muscles along a synthetic motion;
+//!   [`muscle_curves`]: the curves of a Hill-type muscle;
+//! - [`model_info`]: what a model holds, its mobility, the built-in models; [`model_export`]: a
+//!   model as a model file of its own;
+//! - [`anatomy`] (joints, ranges of motion, muscles, accelerations) and [`anthropometry`]
+//!   (segments scaled to a subject): the anatomy data as values;
+//! - [`c3d_conversion`]: a C3D file as OpenSim's `.trc` and GRF `.mot`;
+//! - [`notesbook_examples`]: the NotesBook's worked examples checked against the book.
+//!
+//! Their loads are given by point name ([`loads`]), their muscle methods by muscle name
+//! ([`muscle_method`]), their state by coordinate names ([`coordinates`]); their serialized
+//! results give angles in degrees under names that say so ([`units`]).
 
+pub mod anatomy;
+pub mod anthropometry;
+pub mod c3d_conversion;
 pub mod coordinates;
 pub mod dynamics;
 mod inverse_dynamics;
 mod inverse_kinematics;
 pub mod inverse_pose;
 pub mod loads;
+pub mod model_export;
+pub mod model_info;
 pub mod muscle_analysis;
 pub mod muscle_curves;
 pub mod muscle_method;
+pub mod notesbook_examples;
 pub mod statics;
 pub mod units;
 
