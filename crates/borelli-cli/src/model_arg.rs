@@ -1,9 +1,9 @@
 //! The MODEL argument: a built-in model by name, or the path of a Borelli model file (`.toml`), a
 //! URDF file (`.urdf`) or an OpenSim model (`.osim`).
 
-use anyhow::{bail, Result};
+use anyhow::Result;
 use borelli_core::anatomy::Sex;
-use borelli_core::model::{Model, PointId, PointKind};
+use borelli_core::model::{Model, PointId};
 use borelli_core::models::notesbook_arm::NotesbookSubject;
 use borelli_core::models::registry::{BuiltInError, BuiltInSubject, BUILT_IN_MODELS};
 use borelli_io::opensim::OsimParts;
@@ -151,26 +151,9 @@ pub fn built_in_list() -> String {
 /// The point that stands for the end of the chain: `--point` if given, else `hand_tip`, `tip`, or the
 /// last landmark of the model.
 pub fn end_point(model: &Model, requested: Option<&str>) -> Result<Option<PointId>> {
-    if let Some(name) = requested {
-        return match model.point_id(name) {
-            Some(id) => Ok(Some(id)),
-            None => bail!(
-                "model '{}' has no point named '{name}'; its points are: {}",
-                model.name(),
-                names(model.points().iter().map(|p| p.name.as_str()))
-            ),
-        };
-    }
-    Ok(["hand_tip", "tip"]
-        .iter()
-        .find_map(|n| model.point_id(n))
-        .or_else(|| {
-            model
-                .points()
-                .iter()
-                .rposition(|p| p.kind == PointKind::Landmark)
-                .map(PointId)
-        }))
+    Ok(borelli_io::tools::forward_kinematics::end_point(
+        model, requested,
+    )?)
 }
 
 /// `a, b, c`, or `(none)`.

@@ -214,7 +214,7 @@ fn simulate_with_no_arguments_writes_the_notesbook_fpk_study() {
     let dir = tempfile::tempdir().unwrap();
     let o = borelli_in(dir.path(), &["simulate"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let out = dir.path().join("borelli-output");
+    let out = dir.path().join("borelli-output/simulate");
     for name in [
         "trajectory.csv",
         "coordinates.svg",
@@ -298,17 +298,72 @@ fn simulate_a_cycloidal_elbow_move_into_a_chosen_directory_lists_files_as_json()
         "json",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let files = json(&o);
-    let files = files.as_array().unwrap();
+    let v = json(&o);
+    let files = v["files"].as_array().unwrap();
     assert_eq!(files.len(), 6);
     for f in files {
         assert!(Path::new(f["path"].as_str().unwrap()).is_file());
     }
+    // One object with the whole time series: 11 samples, the elbow from 0° to 145°.
+    let samples = v["samples"].as_array().unwrap();
+    assert_eq!((samples.len(), v["sample_count"].as_u64()), (11, Some(11)));
+    assert_eq!(samples[10]["coordinates"]["elbow_flexion_deg"], 145.0);
+    assert_eq!(v["motion"], "cycloidal");
     let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
     assert_eq!(csv.lines().count(), 12);
     // The shoulder stays at its default when only the elbow moves.
     let second: Vec<&str> = csv.lines().nth(2).unwrap().split(',').collect();
     assert_eq!(second[1].parse::<f64>().unwrap(), 0.0);
+}
+
+/// `simulate` used to share `borelli-output/` with other commands and replace their files without
+/// a word.
+#[test]
+fn simulate_writes_into_its_own_folder_and_a_rerun_says_what_it_replaced() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = ["simulate", "--samples", "5"];
+    let first = borelli_in(dir.path(), &args);
+    assert!(first.status.success(), "{}", stderr(&first));
+    assert!(!stderr(&first).contains("replaced"), "{}", stderr(&first));
+    assert!(dir
+        .path()
+        .join("borelli-output/simulate/trajectory.csv")
+        .is_file());
+    let second = borelli_in(dir.path(), &args);
+    assert!(second.status.success());
+    let e = stderr(&second);
+    assert!(e.contains("replaced 6 earlier files"), "{e}");
+    assert!(stdout(&second).contains("(replaced)"));
+    let quiet = borelli_in(dir.path(), &["simulate", "--samples", "5", "--quiet"]);
+    assert!(stderr(&quiet).is_empty(), "{}", stderr(&quiet));
+}
+
+#[test]
+fn simulate_leads_the_two_link_arms_tip_along_a_cartesian_path() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = borelli_in(
+        dir.path(),
+        &[
+            "simulate",
+            "two-link-arm",
+            "--trajectory",
+            "ipk",
+            "--ipk-start",
+            "0.3,-0.3,0",
+            "--ipk-step",
+            "0.01,0,0",
+            "--samples",
+            "11",
+            "--format",
+            "json",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["moving"].as_array().unwrap().len(), 2);
+    let last = &v["samples"][10]["points_m"]["tip"];
+    assert_abs_diff_eq!(last[0].as_f64().unwrap(), 0.4, epsilon = 1e-9);
+    assert_abs_diff_eq!(last[1].as_f64().unwrap(), -0.3, epsilon = 1e-9);
 }
 
 #[test]

@@ -2,6 +2,7 @@
 //! defines only its errors; it produces and consumes `borelli_core` types.
 
 pub mod c3d;
+pub mod dynamics_states;
 mod files;
 mod fixed_decimal;
 pub mod model_file;

@@ -9,14 +9,24 @@
 //!   (`<InverseDynamicsTool>`).
 //!
 //! Beside them, the studies every front-end runs on a model, each returning a typed,
-//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets). Their
+//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets),
+//! [`forward_kinematics`] (points, bodies, muscles and an end point's Jacobian in one pose),
+//! [`centre_of_gravity`] (of a model or chosen segments), [`simulate`] (a motion, profiled or
+//! along a Cartesian path, through forward kinematics sample by sample, with the
+//! [`stick_figure`] a drawing shows), [`dynamics_check`] (RNEA, CRBA and ABA on a batch of
+//! [`crate::dynamics_states`], checked against each other). Their
 //! state is given by coordinate names ([`coordinates`]); their serialized results give angles in
 //! degrees under names that say so ([`units`]).
 
+pub mod centre_of_gravity;
 pub mod coordinates;
+pub mod dynamics_check;
+pub mod forward_kinematics;
 mod inverse_dynamics;
 mod inverse_kinematics;
 pub mod inverse_pose;
+pub mod simulate;
+pub mod stick_figure;
 pub mod units;
 
 use std::fmt;

@@ -12,7 +12,20 @@ pub fn degrees<S: Serializer>(radians: &f64, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_f64(radians.to_degrees())
 }
 
-/// [`degrees`] for an optional angle.
+/// Named values serialized as one object `{name: value, …}` in their order
+/// (`#[serde(serialize_with = "by_name")]` on a `Vec<(String, T)>`).
+pub fn by_name<S: Serializer, T: Serialize>(
+    items: &[(String, T)],
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    let mut map = s.serialize_map(Some(items.len()))?;
+    for (name, value) in items {
+        map.serialize_entry(name, value)?;
+    }
+    map.end()
+}
+
+/// [`degrees`] for an optional angle, `null` when absent.
 pub fn degrees_option<S: Serializer>(radians: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
     match radians {
         Some(r) => s.serialize_some(&r.to_degrees()),
