@@ -336,6 +336,15 @@ fn simulate_writes_into_its_own_folder_and_a_rerun_says_what_it_replaced() {
     assert!(stdout(&second).contains("(replaced)"));
     let quiet = borelli_in(dir.path(), &["simulate", "--samples", "5", "--quiet"]);
     assert!(stderr(&quiet).is_empty(), "{}", stderr(&quiet));
+    // --format csv prints the time series the run wrote, at full precision.
+    let csv = borelli_in(
+        dir.path(),
+        &["simulate", "--samples", "5", "--format", "csv"],
+    );
+    let written =
+        std::fs::read_to_string(dir.path().join("borelli-output/simulate/trajectory.csv")).unwrap();
+    assert_eq!(stdout(&csv), written);
+    assert_eq!(written.lines().count(), 6);
 }
 
 #[test]

@@ -24,7 +24,7 @@ const DEFAULT_SAMPLES: u32 = 60;
 pub fn run(args: &SimulateArgs, global: &GlobalArgs) -> Result<()> {
     let model = args.model.load()?;
     let motion = motion_request(&model, args)?;
-    let (simulation, run_notes) = {
+    let result = {
         let progress = ProgressDisplay::new(global, "simulate", "samples");
         let result = simulate_motion(
             &model,
@@ -33,11 +33,11 @@ pub fn run(args: &SimulateArgs, global: &GlobalArgs) -> Result<()> {
             &mut progress.callback(),
         );
         result
-    }
-    .with_context(|| match motion {
-        MotionRequest::CartesianPath(_) => "--trajectory ipk",
-        _ => "simulate",
-    })?;
+    };
+    let (simulation, run_notes) = match motion {
+        MotionRequest::CartesianPath(_) => result.context("--trajectory ipk")?,
+        _ => result?,
+    };
     notes(global, &run_notes);
     let files = write_files(&args.output, &simulation, model.is_planar())?;
     note_replaced(&files, global);
