@@ -12,7 +12,13 @@
 //!
 //! Beside them, the studies every front-end runs on a model, each returning a typed,
 //! serializable result, with its notes as values:
-//! - [`inverse_pose`]: a pose that meets point and angle targets;
+//! - [`inverse_pose`]: a pose that meets point and angle targets; [`forward_kinematics`]:
+//!   points, bodies, muscles and an end point's Jacobian in one pose; [`centre_of_gravity`]: of a
+//!   model or chosen segments;
+//! - [`simulate`]: a motion, profiled or along a Cartesian path, through forward kinematics
+//!   sample by sample, with the [`stick_figure`] a drawing shows;
+//! - [`dynamics_check`]: RNEA, CRBA and ABA on a batch of [`crate::dynamics_states`], checked
+//!   against each other;
 //! - [`statics`]: muscle tensions or joint torques in a pose and along a motion, the NotesBook's
 //!   studies; [`dynamics`]: inverse dynamics in a state and along a synthetic motion, with the
 //!   muscle methods;
@@ -32,8 +38,11 @@
 pub mod anatomy;
 pub mod anthropometry;
 pub mod c3d_conversion;
+pub mod centre_of_gravity;
 pub mod coordinates;
 pub mod dynamics;
+pub mod dynamics_check;
+pub mod forward_kinematics;
 mod inverse_dynamics;
 mod inverse_kinematics;
 pub mod inverse_pose;
@@ -44,7 +53,9 @@ pub mod muscle_analysis;
 pub mod muscle_curves;
 pub mod muscle_method;
 pub mod notesbook_examples;
+pub mod simulate;
 pub mod statics;
+pub mod stick_figure;
 pub mod units;
 
 use std::fmt;
