@@ -53,7 +53,22 @@ fn redact(text: &str, tmp: &Path, shared: Option<&Path>) -> String {
     // The ID summary's row under its header: frames, first, last, then the two timings.
     let id_row =
         Regex::new(r"(?m)^(\s+\d+\s+-?\d+\.\d+\s+-?\d+\.\d+\s+)\d+\.\d+(\s+)\d+\.\d+").unwrap();
-    id_row.replace_all(&text, "${1}[ms]${2}[ms]").into_owned()
+    let text = id_row.replace_all(&text, "${1}[ms]${2}[ms]");
+    // A timing's width sets the ID summary's column widths: its header and row are compared
+    // with their runs of spaces made one.
+    let spaces = Regex::new(r" {2,}").unwrap();
+    text.lines()
+        .map(|line| {
+            let header = line.contains("first s") && line.contains("ms per frame");
+            if header || line.matches("[ms]").count() == 2 {
+                spaces.replace_all(line.trim_start(), " ").into_owned()
+            } else {
+                line.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+        + if text.ends_with('\n') { "\n" } else { "" }
 }
 
 /// JSON keys whose values are timings.
