@@ -97,14 +97,6 @@ pub fn from_user(c: &Coordinate, value: f64) -> f64 {
     }
 }
 
-/// A model value (rad or m) for a table: degrees to 0.1°, metres to the millimetre.
-pub fn show(c: &Coordinate, value: f64) -> String {
-    match c.kind {
-        CoordinateKind::Rotational => crate::output::num(value.to_degrees(), 1),
-        CoordinateKind::Translational => crate::output::num(value, 3),
-    }
-}
-
 /// The JSON key for a coordinate's value: `NAME_deg` or `NAME_m`.
 pub fn key(c: &Coordinate) -> String {
     format!("{}_{}", c.name, unit(c))
