@@ -2,12 +2,11 @@
 
 use std::path::PathBuf;
 
-use borelli_core::motion::TrajectorySpec;
 use clap::Args;
 
 use crate::flags::muscle_model::{ActivationArg, MuscleModelArgs};
+use crate::flags::TrajectoryArgs;
 use crate::model_arg::ModelArgs;
-use crate::parse::parse_trajectory;
 
 /// Analyse every muscle of a model over a motion: muscle_analysis.csv and plots of lengths, moment
 /// arms, pennation and tendon forces, written into the output directory.
@@ -21,7 +20,8 @@ use crate::parse::parse_trajectory;
 ///
 /// The motion is a synthetic --trajectory, a recorded --motion (a .mot/.sto of coordinates, as IK
 /// writes it, on any MODEL), or the coordinates file of an OpenSim AnalyzeTool --setup with a
-/// MuscleAnalysis. A recorded motion is prepared as OpenSim's tools prepare it (padded, optionally
+/// MuscleAnalysis; with none of them, every unlocked coordinate with a finite range moves from its
+/// minimum to its maximum (cycloidal, 2 s). A recorded motion is prepared as OpenSim's tools prepare it (padded, optionally
 /// low-pass filtered, splined for the speeds) and also written as OpenSim's MuscleAnalysis tables:
 /// NAME_MuscleAnalysis_Length.sto, _FiberLength.sto, _TendonLength.sto and (always with --motion,
 /// with compute_moments in a setup) _MomentArm_COORD.sto and _Moment_COORD.sto (tendon force ×
@@ -36,14 +36,13 @@ use crate::parse::parse_trajectory;
 pub struct AnalyzeArgs {
     #[command(flatten)]
     pub model: ModelArgs,
-    /// The motion: KIND:COORD=FROM..TO[,COORD=FROM..TO…]:DURATION, KIND one of cycloidal, linear,
-    /// quintic (degrees, metres, seconds) [default: every unlocked coordinate with a finite range
-    /// from its minimum to its maximum, cycloidal, 2 s].
-    #[arg(long, value_name = "SPEC", value_parser = parse_trajectory, conflicts_with_all = ["motion", "setup"])]
-    pub trajectory: Option<TrajectorySpec>,
+    /// The synthetic motion [default: every unlocked coordinate with a finite range from its
+    /// minimum to its maximum, cycloidal, 2 s].
+    #[command(flatten)]
+    pub trajectory: TrajectoryArgs,
     /// A recorded motion (.mot/.sto of coordinates: rotational ones in degrees when its header says
     /// inDegrees=yes) on MODEL, analysed at its own time stamps.
-    #[arg(long, value_name = "FILE.mot", conflicts_with = "setup")]
+    #[arg(long, value_name = "FILE.mot", conflicts_with_all = ["setup", "trajectory"])]
     pub motion: Option<PathBuf>,
     /// Low-pass cutoff for --motion's coordinates, Hz (OpenSim's padded, zero-phase third-order
     /// Butterworth filter) [default: not filtered].
@@ -55,11 +54,8 @@ pub struct AnalyzeArgs {
     /// An OpenSim AnalyzeTool setup (.xml) with a MuscleAnalysis: its model, coordinates file, time
     /// range, low-pass cutoff, muscle and coordinate lists, paths relative to the setup file;
     /// written to its results_directory (created if missing), or --output. MODEL is not used.
-    #[arg(long, value_name = "SETUP.xml")]
+    #[arg(long, value_name = "SETUP.xml", conflicts_with = "trajectory")]
     pub setup: Option<PathBuf>,
-    /// Samples of a --trajectory, first and last included.
-    #[arg(long, default_value_t = 101, value_parser = clap::value_parser!(u32).range(2..=100_000))]
-    pub samples: u32,
     /// Directory the files are written into (created if missing) [default:
     /// borelli-output/muscle-analyze; with --setup, its results_directory].
     #[arg(long, short, value_name = "DIR")]

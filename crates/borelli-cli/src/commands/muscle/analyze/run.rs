@@ -56,12 +56,12 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
         return run_tool(&tool, global);
     }
     let model = args.model.load()?;
-    let spec = match &args.trajectory {
+    let spec = match &args.trajectory.trajectory {
         Some(spec) => spec.clone(),
         None => full_range_sweep(&model)?,
     };
     let (trajectory, moving) = coordinates::resolve_trajectory(&model, &spec, global)?;
-    let samples = trajectory.sample(args.samples as usize)?;
+    let samples = trajectory.sample(args.trajectory.samples_or_default())?;
     let motion = AnalysedMotion::from_samples(samples, moving, spec.to_string());
     let results = {
         let progress = ProgressDisplay::new(global, "muscles", "samples");
