@@ -1,6 +1,7 @@
 //! Forward kinematics, Jacobians, moment arms (conditional, moving and wrapped paths too), RNEA,
-//! CRBA and ABA allocate nothing per call once `Data` exists; a quintic spline fitted to shared
-//! knots allocates only itself.
+//! CRBA and ABA allocate nothing per call once `Data` exists, nor do `integrate`, `difference` and
+//! their Jacobians into the caller's buffers; a quintic spline fitted to shared knots allocates
+//! only itself.
 
 mod common;
 mod counting_allocator;
@@ -42,6 +43,24 @@ fn the_hot_paths_allocate_nothing_per_call() {
         crba(&model, &mut data, &q).unwrap();
         aba(&model, &mut data, &q, &v, &tau, &[]).unwrap();
         assert_eq!(allocations() - before, 0, "seed {seed}");
+    }
+}
+
+#[test]
+fn integrate_difference_and_their_jacobians_allocate_nothing_per_call() {
+    for seed in [4u64, 9, 30] {
+        let model = common::random_model(seed + 1200, 6, true);
+        let (q, v, _) = common::random_state(&model, seed);
+        let (nq, nv) = (model.nq(), model.nv());
+        let (mut q1, mut dq) = (vec![0.0; nq], vec![0.0; nv]);
+        let (mut j0, mut j1) = (DMatrix::zeros(nv, nv), DMatrix::zeros(nv, nv));
+        let before = allocations();
+        model.integrate(&q, &v, 0.1, &mut q1);
+        model.difference(&q, &q1, &mut dq);
+        model.integrate_jacobians(&v, 0.1, &mut j0, &mut j1);
+        model.difference_jacobians(&q, &q1, &mut j0, &mut j1);
+        assert_eq!(allocations() - before, 0, "seed {seed}");
+        assert!(dq.iter().zip(&v).all(|(d, v)| (d - 0.1 * v).abs() < 1e-12));
     }
 }
 

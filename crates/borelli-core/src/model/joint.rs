@@ -1,6 +1,7 @@
 //! Joint kinds and their kinematics: the joint transform `X_J(q)`, the motion subspace `S(q)` and the
 //! velocity-product term `c_J = Ṡ q̇`, all expressed in the joint's child frame
-//! (Featherstone 2008 §4.1–4.4; Seth et al. 2011 for the custom joint).
+//! (Featherstone 2008 §4.1–4.4; Seth et al. 2011 for the custom joint). A kind's configuration
+//! space — neutral, integrate, difference and their Jacobians — is in `configuration.rs`.
 
 use super::function::{CoordinateFunction, PreparedFunction};
 use crate::spatial::{rotation_about, Mat3, Motion, Transform, Vec3};
@@ -376,57 +377,4 @@ pub fn quaternion_rotation(q: &[f64]) -> Mat3 {
         2.0 * (y * z + x * w),
         1.0 - 2.0 * (x * x + y * y),
     )
-}
-
-/// Quaternion product `a ⊗ b`, both `[x, y, z, w]`.
-pub(crate) fn quaternion_multiply(a: &[f64], b: &[f64]) -> [f64; 4] {
-    let (ax, ay, az, aw) = (a[0], a[1], a[2], a[3]);
-    let (bx, by, bz, bw) = (b[0], b[1], b[2], b[3]);
-    [
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-        aw * bw - ax * bx - ay * by - az * bz,
-    ]
-}
-
-/// The quaternion `exp(φ/2)` of the rotation vector `φ` (rad), `[x, y, z, w]`.
-pub(crate) fn quaternion_exp(phi: &Vec3) -> [f64; 4] {
-    let theta = phi.norm();
-    let half = 0.5 * theta;
-    let k = if theta < 1e-12 {
-        0.5 - theta * theta / 48.0
-    } else {
-        half.sin() / theta
-    };
-    [phi.x * k, phi.y * k, phi.z * k, half.cos()]
-}
-
-/// The rotation vector `φ` with `exp(φ) = q` for a unit quaternion `[x, y, z, w]` (|φ| ≤ π).
-pub(crate) fn quaternion_log(q: &[f64]) -> Vec3 {
-    let (mut x, mut y, mut z, mut w) = (q[0], q[1], q[2], q[3]);
-    if w < 0.0 {
-        x = -x;
-        y = -y;
-        z = -z;
-        w = -w;
-    }
-    let s = (x * x + y * y + z * z).sqrt();
-    let theta = 2.0 * s.atan2(w);
-    let k = if s < 1e-12 { 2.0 / w } else { theta / s };
-    Vec3::new(x * k, y * k, z * k)
-}
-
-/// `V(φ)` of the SE(3) exponential: the translation of `exp([ω, v])` is `V(ω) v`
-/// (Murray, Li & Sastry 1994, eq. 2.36).
-pub(crate) fn se3_left_jacobian(phi: &Vec3) -> Mat3 {
-    let theta = phi.norm();
-    let k = crate::spatial::skew(phi);
-    if theta < 1e-8 {
-        return Mat3::identity() + k * 0.5 + k * k / 6.0;
-    }
-    let t2 = theta * theta;
-    Mat3::identity()
-        + k * ((1.0 - theta.cos()) / t2)
-        + k * k * ((theta - theta.sin()) / (t2 * theta))
 }

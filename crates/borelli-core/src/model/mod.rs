@@ -2,11 +2,13 @@
 //! muscles, built by name through [`ModelBuilder`] (Pinocchio's Model/Data split: Carpentier et al. 2019).
 
 mod builder;
+mod configuration;
 pub(crate) mod coupler;
 mod data;
 mod error;
 mod function;
 mod joint;
+mod lie_group;
 #[allow(clippy::module_inception)]
 mod model;
 mod moving_tree;

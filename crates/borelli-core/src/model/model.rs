@@ -1,9 +1,9 @@
 use std::collections::HashMap;
 use std::ops::Range;
 
-use super::joint::{
-    quaternion_exp, quaternion_log, quaternion_multiply, se3_left_jacobian, Element, JointKind,
-};
+use nalgebra::DMatrix;
+
+use super::joint::{Element, JointKind};
 use crate::spatial::{Mat3, Transform, Vec3};
 
 macro_rules! typed_id {
@@ -387,16 +387,13 @@ impl Model {
             }
         }
     }
-    /// The default configuration: each coordinate at its default value, quaternions at identity,
-    /// then every coupled coordinate set from the one it follows ([`Model::enforce_couplers`]).
+    /// The default configuration: each joint at its neutral configuration ([`JointKind::neutral`]:
+    /// quaternions at identity), each coordinate at its default value, then every coupled
+    /// coordinate set from the one it follows ([`Model::enforce_couplers`]).
     pub fn default_configuration(&self) -> Vec<f64> {
         let mut q = vec![0.0; self.nq];
         for j in &self.joints {
-            match j.kind {
-                JointKind::Spherical => q[j.q_start + 3] = 1.0,
-                JointKind::Free => q[j.q_start + 6] = 1.0,
-                _ => {}
-            }
+            j.kind.neutral(&mut q[j.q_range()]);
         }
         for c in &self.coordinates {
             if let Some(i) = c.q_index {
@@ -407,72 +404,71 @@ impl Model {
         q
     }
 
-    /// The configuration reached from `q` by moving with velocity `v` for `dt` seconds
-    /// (exact on the joints' Lie groups: SO(3) for spherical, SE(3) for free joints).
-    /// `q`, `out`: len `nq`; `v`: len `nv`.
+    /// The configuration reached from `q` by moving with velocity `v` for `dt` seconds, joint by
+    /// joint ([`JointKind::integrate`]: exact on the joints' Lie groups, SO(3) for spherical and
+    /// SE(3) for free joints). `q`, `out`: len `nq`; `v`: len `nv`.
     pub fn integrate(&self, q: &[f64], v: &[f64], dt: f64, out: &mut [f64]) {
         for j in &self.joints {
-            let (qs, vs) = (j.q_start, j.v_start);
-            match j.kind {
-                JointKind::Spherical => {
-                    let phi = Vec3::new(v[vs], v[vs + 1], v[vs + 2]) * dt;
-                    let r = normalized(quaternion_multiply(&q[qs..qs + 4], &quaternion_exp(&phi)));
-                    out[qs..qs + 4].copy_from_slice(&r);
-                }
-                JointKind::Free => {
-                    let lin = Vec3::new(v[vs], v[vs + 1], v[vs + 2]) * dt;
-                    let phi = Vec3::new(v[vs + 3], v[vs + 4], v[vs + 5]) * dt;
-                    let rot = super::joint::quaternion_rotation(&q[qs + 3..qs + 7]);
-                    let dp = rot * (se3_left_jacobian(&phi) * lin);
-                    for i in 0..3 {
-                        out[qs + i] = q[qs + i] + dp[i];
-                    }
-                    let r = normalized(quaternion_multiply(
-                        &q[qs + 3..qs + 7],
-                        &quaternion_exp(&phi),
-                    ));
-                    out[qs + 3..qs + 7].copy_from_slice(&r);
-                }
-                _ => {
-                    for i in 0..j.nq() {
-                        out[qs + i] = q[qs + i] + v[vs + i] * dt;
-                    }
-                }
-            }
+            j.kind
+                .integrate(&q[j.q_range()], &v[j.v_range()], dt, &mut out[j.q_range()]);
         }
     }
 
-    /// The velocity that carries `q0` to `q1` in unit time: the inverse of [`Model::integrate`].
+    /// The velocity that carries `q0` to `q1` in unit time, joint by joint
+    /// ([`JointKind::difference`]): the inverse of [`Model::integrate`].
     /// `q0`, `q1`: len `nq`; `out`: len `nv`.
     pub fn difference(&self, q0: &[f64], q1: &[f64], out: &mut [f64]) {
         for j in &self.joints {
-            let (qs, vs) = (j.q_start, j.v_start);
-            match j.kind {
-                JointKind::Spherical => {
-                    let phi = relative_rotation(&q0[qs..qs + 4], &q1[qs..qs + 4]);
-                    out[vs..vs + 3].copy_from_slice(phi.as_slice());
-                }
-                JointKind::Free => {
-                    let phi = relative_rotation(&q0[qs + 3..qs + 7], &q1[qs + 3..qs + 7]);
-                    let r0 = super::joint::quaternion_rotation(&q0[qs + 3..qs + 7]);
-                    let dp = Vec3::new(
-                        q1[qs] - q0[qs],
-                        q1[qs + 1] - q0[qs + 1],
-                        q1[qs + 2] - q0[qs + 2],
-                    );
-                    let lin = se3_left_jacobian(&phi)
-                        .try_inverse()
-                        .map(|m| m * (r0.transpose() * dp))
-                        .unwrap_or_else(|| r0.transpose() * dp);
-                    out[vs..vs + 3].copy_from_slice(lin.as_slice());
-                    out[vs + 3..vs + 6].copy_from_slice(phi.as_slice());
-                }
-                _ => {
-                    for i in 0..j.nq() {
-                        out[vs + i] = q1[qs + i] - q0[qs + i];
-                    }
-                }
-            }
+            j.kind
+                .difference(&q0[j.q_range()], &q1[j.q_range()], &mut out[j.v_range()]);
+        }
+    }
+
+    /// The Jacobians of [`Model::integrate`] in the tangent space (Pinocchio's `dIntegrate`):
+    /// `d_q = ∂integrate/∂q` and `d_v = ∂integrate/∂v`, block diagonal with each joint's nv × nv
+    /// block ([`JointKind::integrate_jacobians`]) and zeros elsewhere. `v`: len `nv`; `dt`: s;
+    /// `d_q`, `d_v`: nv × nv, overwritten without allocating.
+    pub fn integrate_jacobians(
+        &self,
+        v: &[f64],
+        dt: f64,
+        d_q: &mut DMatrix<f64>,
+        d_v: &mut DMatrix<f64>,
+    ) {
+        d_q.fill(0.0);
+        d_v.fill(0.0);
+        for j in self.joints.iter().filter(|j| j.nv() > 0) {
+            let block = ((j.v_start, j.v_start), (j.nv(), j.nv()));
+            j.kind.integrate_jacobians(
+                &v[j.v_range()],
+                dt,
+                d_q.view_mut(block.0, block.1),
+                d_v.view_mut(block.0, block.1),
+            );
+        }
+    }
+
+    /// The Jacobians of [`Model::difference`] in the tangent space (Pinocchio's `dDifference`):
+    /// `d_q0 = ∂difference/∂q0` and `d_q1 = ∂difference/∂q1`, block diagonal with each joint's
+    /// nv × nv block ([`JointKind::difference_jacobians`]) and zeros elsewhere. `q0`, `q1`: len
+    /// `nq`; `d_q0`, `d_q1`: nv × nv, overwritten without allocating.
+    pub fn difference_jacobians(
+        &self,
+        q0: &[f64],
+        q1: &[f64],
+        d_q0: &mut DMatrix<f64>,
+        d_q1: &mut DMatrix<f64>,
+    ) {
+        d_q0.fill(0.0);
+        d_q1.fill(0.0);
+        for j in self.joints.iter().filter(|j| j.nv() > 0) {
+            let block = ((j.v_start, j.v_start), (j.nv(), j.nv()));
+            j.kind.difference_jacobians(
+                &q0[j.q_range()],
+                &q1[j.q_range()],
+                d_q0.view_mut(block.0, block.1),
+                d_q1.view_mut(block.0, block.1),
+            );
         }
     }
 
@@ -503,15 +499,4 @@ impl Model {
         }
         counts
     }
-}
-
-fn normalized(q: [f64; 4]) -> [f64; 4] {
-    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
-    [q[0] / n, q[1] / n, q[2] / n, q[3] / n]
-}
-
-/// Rotation vector of `q0⁻¹ ⊗ q1`.
-fn relative_rotation(q0: &[f64], q1: &[f64]) -> Vec3 {
-    let inv = [-q0[0], -q0[1], -q0[2], q0[3]];
-    quaternion_log(&normalized(quaternion_multiply(&inv, q1)))
 }
