@@ -95,12 +95,6 @@ impl Subject {
 }
 
 impl ModelArgs {
-    /// The NotesBook subject when the model is the built-in NotesBook arm or elbow.
-    pub fn notesbook_subject(&self) -> Option<NotesbookSubject> {
-        matches!(self.model.as_str(), "notesbook-arm" | "notesbook-elbow")
-            .then(|| self.subject.unwrap_or(Subject::Male).notesbook())
-    }
-
     /// Builds the model the arguments name.
     pub fn load(&self) -> Result<Model> {
         let name = self.model.as_str();

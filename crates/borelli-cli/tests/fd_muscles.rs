@@ -1,12 +1,14 @@
-//! `borelli fd --excitation` as a user runs it: muscles of the NotesBook elbow driven by their
-//! excitations flex and extend it, the files gain the muscles' columns and plots, and bad
-//! patterns are clear errors.
+//! `borelli fd --excitation` as a user runs it: muscles of the NotesBook elbow and of OpenSim's
+//! arm26 driven by their excitations with the physiology their models give them flex and extend
+//! the elbow, the files gain the muscles' columns and plots, and bad patterns are clear errors.
 
 mod common;
+#[path = "../../borelli-io/tests/shared/mod.rs"]
+mod shared;
 
-use common::{borelli_in, json, stderr};
+use common::{borelli_in, json, stderr, stdout};
 
-use serde_json::Value;
+use serde_json::{json, Value};
 
 fn numbers(v: &Value) -> Vec<f64> {
     v.as_array()
@@ -64,7 +66,18 @@ fn a_biceps_excitation_step_flexes_the_elbow_and_writes_the_muscles() {
     );
     assert_eq!(v["inputs"]["excitations"]["biceps"], "step:0.1:1");
     assert_eq!(v["inputs"]["excitations"]["triceps"], "rest");
-    assert_eq!(v["settings"]["muscles"]["tendon"], "rigid");
+    // The NotesBook muscles' own physiology: rigid tendons, Thelen 2003 curves and activation.
+    for muscle in ["biceps", "triceps"] {
+        let setup = &v["settings"]["muscles"][muscle];
+        assert_eq!(setup["tendon"], "rigid");
+        assert_eq!(setup["curves"], "Thelen2003");
+        assert_eq!(setup["activation"], "Thelen2003");
+        assert_eq!(setup["activation_time_constant_s"], 0.015);
+        assert_eq!(
+            (&setup["curves_from"], &setup["tendon_from"]),
+            (&json!("model"), &json!("model"))
+        );
+    }
     let muscle_work = numbers(&v["series"]["muscle_work_j"]);
     assert!(*muscle_work.last().unwrap() > 5.0);
     let drift = v["energy_drift"]["relative_per_second"].as_f64().unwrap();
@@ -116,7 +129,72 @@ fn a_triceps_excitation_extends_the_elbow_with_a_compliant_tendon() {
     let fibre = numbers(&v["series"]["muscles"]["triceps"]["fibre_length_m"]);
     // The triceps shortens from about its optimal length as the elbow extends.
     assert!(fibre[0] > fibre[40], "{} → {}", fibre[0], fibre[40]);
-    assert_eq!(v["settings"]["muscles"]["curves"], "DeGroote2016");
+    let triceps = &v["settings"]["muscles"]["triceps"];
+    assert_eq!(triceps["curves"], "DeGroote2016");
+    assert_eq!(triceps["curves_from"], "--curves");
+    assert_eq!(
+        (&triceps["tendon"], &triceps["tendon_from"]),
+        (&json!("compliant"), &json!("--tendon"))
+    );
+}
+
+#[test]
+fn arm26s_long_biceps_driven_with_its_own_physiology_pulls_harder_and_flexes_the_elbow() {
+    let Some(path) = shared::shared_file("fixtures/opensim/arm26/arm26.osim") else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let model = path.display().to_string();
+    let args = [
+        "fd",
+        model.as_str(),
+        "--set",
+        "r_elbow_flex=90",
+        "--excitation",
+        "BIClong=step:0.1:1",
+        "--duration",
+        "0.2",
+        "--output",
+        "out",
+    ];
+    let v = json(&borelli_in(
+        tmp.path(),
+        &[&args[..], &["--format", "json"]].concat(),
+    ));
+    let biceps = &v["series"]["muscles"]["BIClong"];
+    let force = numbers(&biceps["tendon_force_n"]);
+    let activation = numbers(&biceps["activation"]);
+    // Passive before the step (6 N at 90°, 11 N once gravity has extended the elbow to 78°), then
+    // about 480 N at full activation, falling as the fibres shorten fast.
+    assert!(
+        activation[9] == 0.0 && activation[10] < 1e-6 && activation[20] > 0.99,
+        "{activation:?}"
+    );
+    assert!((5.0..7.0).contains(&force[0]), "{force:?}");
+    assert!((9.0..13.0).contains(&force[10]), "{force:?}");
+    let peak = force.iter().copied().fold(0.0, f64::max);
+    assert!((400.0..560.0).contains(&peak), "{force:?}");
+    let elbow = numbers(&v["series"]["coordinates"]["r_elbow_flex_deg"]);
+    let lowest = elbow.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(lowest < 80.0 && *elbow.last().unwrap() > 100.0, "{elbow:?}");
+    // Every muscle is simulated with arm26's own curves, compliant tendon and time constants.
+    for muscle in ["BIClong", "TRIlong", "BRA"] {
+        let setup = &v["settings"]["muscles"][muscle];
+        assert_eq!(setup["curves"], "Thelen2003", "{muscle}");
+        assert_eq!(setup["tendon"], "compliant", "{muscle}");
+        assert_eq!(setup["activation_time_constant_s"], 0.01, "{muscle}");
+        assert_eq!(setup["deactivation_time_constant_s"], 0.04, "{muscle}");
+        assert_eq!(setup["activation_from"], "model", "{muscle}");
+    }
+    // The table says what was used, and where it came from.
+    let table = stdout(&borelli_in(tmp.path(), &args));
+    assert!(
+        table.contains(
+            "Thelen2003 curves (model), compliant tendon (model), Thelen2003 activation, \
+             τ_act 0.01 s, τ_deact 0.04 s (model)"
+        ),
+        "{table}"
+    );
 }
 
 #[test]
@@ -201,6 +279,15 @@ fn bad_excitations_are_clear_errors() {
         &["fd", "two-link-arm", "--excitation", "biceps=step:0.1:1"],
         "no Hill-type muscle parameters",
     );
+    if let Some(millard) =
+        shared::shared_file("fixtures/opensim-corpus/Models/Tug_of_War/Tug_of_War_Millard.osim")
+    {
+        let millard = millard.display().to_string();
+        fails_with(
+            &["fd", &millard, "--excitation", "RightMuscle=step:0.1:1"],
+            "muscle 'RightMuscle' of model 'Tug_of_War_Millard' has no curve set Borelli has",
+        );
+    }
     fails_with(
         &["fd", "--tendon", "compliant"],
         "give --excitation MUSCLE=PATTERN",

@@ -44,11 +44,15 @@ use crate::plot::{self, LinePlot, Series};
 /// (1000 N·m/rad, 20 N·m·s/rad; --no-limits to leave it out).
 ///
 /// --excitation drives the model's muscles instead (NotesBook ch. 3): each muscle's neural
-/// excitation u(t) raises its activation through first-order dynamics (--activation), and a
-/// Hill-type unit (--curves, --tendon; Holzbaur et al. 2005 parameters for the NotesBook biceps and
-/// triceps) turns activation and the path's length and speed into the tendon force applied along
-/// the path. Muscles not named are driven at zero excitation: relaxed, with their passive force and
-/// the 1 % activation floor.
+/// excitation u(t) raises its activation through first-order dynamics, and a Hill-type unit turns
+/// activation and the path's length and speed into the tendon force applied along the path. Each
+/// muscle is simulated with the physiology its model gives it (parameters, curves, tendon,
+/// activation: the NotesBook biceps and triceps with Holzbaur et al. 2005 parameters, Thelen 2003
+/// curves, a rigid tendon and Thelen 2003 activation; an OpenSim muscle as its file describes it;
+/// a model-file muscle by its [muscles.physiology] table); --curves, --tendon and --activation
+/// replace the model's choice for every muscle, and the summary says what was used. Muscles not
+/// named are driven at zero excitation: relaxed, with their passive force and the 1 % activation
+/// floor.
 ///
 /// Writes fd.csv (time, coordinates in degrees, speeds, the driven muscles' excitation,
 /// activation, tendon force and fibre length, energies), coordinates.svg, energy.svg,
@@ -63,6 +67,7 @@ use crate::plot::{self, LinePlot, Series};
   borelli fd notesbook-elbow --set elbow_flexion=90 --excitation biceps=step:0.1:1 --duration 0.5
   borelli fd notesbook-elbow --set elbow_flexion=90 --excitation triceps=pulse:0.1:0.3:0.5 --tendon compliant
   borelli fd notesbook-elbow --excitation 'biceps=table:0,0;0.2,1;0.5,0' --activation linear --activation-time-constant 0.04
+  borelli fd arm26.osim --set r_elbow_flex=90 --excitation BIClong=step:0.1:1 --duration 0.3
   borelli fd notesbook-arm --set shoulder_flexion=-30 --set elbow_flexion=60 --integrator rk4 --step 0.0005
   borelli fd two-link-arm --torque shoulder_flexion=20 --duration 2 --output swing --format json")]
 pub struct FdArgs {
@@ -87,15 +92,20 @@ pub struct FdArgs {
     /// last; quote it, the shell splits at ';'). Levels in [0, 1], times in s.
     #[arg(long = "excitation", value_name = "MUSCLE=PATTERN", value_parser = parse_excitation)]
     pub excitation: Vec<ExcitationArg>,
-    /// With --excitation: the muscles' normalized force–length, force–velocity and tendon curves
-    /// [default: thelen2003].
+    /// With --excitation: the normalized force–length, force–velocity and tendon curves of every
+    /// muscle, with the published parameters, in place of each muscle's own [default: each
+    /// muscle's own; a muscle whose source's curves Borelli lacks, such as an OpenSim Millard 2012
+    /// muscle's, needs this flag].
     #[arg(long, value_enum)]
     pub curves: Option<CurvesArg>,
-    /// With --excitation: the muscles' tendons [default: rigid]. A compliant tendon's fibre length
-    /// is a state of the simulation and stiff: use dopri5, or rk4 with --step 0.0001 or less.
+    /// With --excitation: every muscle's tendon, in place of each muscle's own [default: each
+    /// muscle's own: rigid for the NotesBook biceps and triceps, compliant for an OpenSim muscle
+    /// unless it ignores tendon compliance]. A compliant tendon's fibre length is a state of the
+    /// simulation and stiff: use dopri5, or rk4 with --step 0.0001 or less.
     #[arg(long, value_enum)]
     pub tendon: Option<TendonArg>,
-    /// With --excitation: the excitation-to-activation dynamics [default: thelen2003, τ_act 15 ms,
+    /// With --excitation: every muscle's excitation-to-activation dynamics, in place of each
+    /// muscle's own [default: each muscle's own, with its time constants; thelen2003: τ_act 15 ms,
     /// τ_deact 50 ms; degroote2016: 15 and 60 ms; linear: --activation-time-constant].
     #[arg(long, value_enum)]
     pub activation: Option<ActivationArg>,
@@ -167,16 +177,92 @@ pub enum ActivationArg {
     Linear,
 }
 
+/// Where a driven muscle's curves, tendon or activation dynamics come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Source {
+    /// The muscle's physiology in the model.
+    Model,
+    /// A flag given on the command line, in place of the model's.
+    Flag(&'static str),
+}
+
+impl Source {
+    fn word(self) -> &'static str {
+        match self {
+            Source::Model => "model",
+            Source::Flag(flag) => flag,
+        }
+    }
+}
+
+/// How one driven muscle is simulated, and where each choice comes from, for the outputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct DriveChoice {
+    curves: CurveSet,
+    curves_from: Source,
+    tendon: TendonModel,
+    tendon_from: Source,
+    activation: ActivationDynamics,
+    activation_from: Source,
+}
+
+impl DriveChoice {
+    /// `Thelen2003 curves (model), rigid tendon (--tendon), Thelen2003 activation, τ_act 0.015 s,
+    /// τ_deact 0.05 s (model)`.
+    fn describe(&self) -> String {
+        let a = &self.activation;
+        let activation = match a.law() {
+            ActivationLaw::Linear => {
+                format!("linear activation, τ {} s", a.activation_time_constant())
+            }
+            _ => format!(
+                "{:?} activation, τ_act {} s, τ_deact {} s",
+                a.law(),
+                a.activation_time_constant(),
+                a.deactivation_time_constant()
+            ),
+        };
+        format!(
+            "{} curves ({}), {} tendon ({}), {activation} ({})",
+            self.curves.name(),
+            self.curves_from.word(),
+            tendon_word(self.tendon),
+            self.tendon_from.word(),
+            self.activation_from.word()
+        )
+    }
+
+    fn json(&self) -> Value {
+        let a = &self.activation;
+        let mut v = json!({
+            "curves": self.curves.name(),
+            "curves_from": self.curves_from.word(),
+            "tendon": tendon_word(self.tendon),
+            "tendon_from": self.tendon_from.word(),
+            "activation": format!("{:?}", a.law()),
+            "activation_time_constant_s": a.activation_time_constant(),
+            "deactivation_time_constant_s": a.deactivation_time_constant(),
+            "activation_from": self.activation_from.word(),
+        });
+        if a.law() == ActivationLaw::DeGroote2016 {
+            v["tanh_steepness"] = json!(a.tanh_steepness());
+        }
+        v
+    }
+}
+
 /// The muscles a simulation drives, and how, for the outputs.
 struct MuscleSetup {
     drives: Vec<MuscleDrive>,
     /// Per driven muscle, the pattern as given (`rest` when not named).
     patterns: Vec<String>,
-    curves: CurveSet,
-    tendon: TendonArg,
-    activation: ActivationDynamics,
+    /// Per driven muscle, its curves, tendon and activation.
+    choices: Vec<DriveChoice>,
 }
 
+/// The muscles --excitation drives: every muscle of the model, each with its physiology from the
+/// model, its curves, tendon or activation replaced by --curves, --tendon or --activation when
+/// given.
 fn muscle_setup(args: &FdArgs, model: &Model) -> Result<Option<MuscleSetup>> {
     if args.excitation.is_empty() {
         for (given, flag) in [
@@ -197,10 +283,9 @@ fn muscle_setup(args: &FdArgs, model: &Model) -> Result<Option<MuscleSetup>> {
     if !args.tension.is_empty() {
         bail!("--tension and --excitation both set the muscles' forces; give one of them");
     }
-    if args.model.notesbook_subject().is_none() {
+    if model.muscles().is_empty() {
         bail!(
-            "model '{}' has no Hill-type muscle parameters (optimal fibre length, tendon slack \
-             length); --excitation drives the biceps and triceps of notesbook-elbow and notesbook-arm",
+            "model '{}' has no muscles, so no Hill-type muscle parameters for --excitation to drive",
             model.name()
         );
     }
@@ -224,32 +309,62 @@ fn muscle_setup(args: &FdArgs, model: &Model) -> Result<Option<MuscleSetup>> {
             );
         }
     }
-    let curves = match args.curves.unwrap_or(CurvesArg::Thelen2003) {
+    let curves = args.curves.map(|c| match c {
         CurvesArg::Thelen2003 => CurveSet::thelen2003(),
         CurvesArg::Degroote2016 => CurveSet::de_groote2016(),
-    };
-    let tendon = args.tendon.unwrap_or(TendonArg::Rigid);
-    let law = args.activation.unwrap_or(ActivationArg::Thelen2003);
-    if args.activation_time_constant.is_some() && law != ActivationArg::Linear {
+    });
+    let tendon = args.tendon.map(|t| match t {
+        TendonArg::Rigid => TendonModel::Rigid,
+        TendonArg::Compliant => TendonModel::Compliant,
+    });
+    if args.activation_time_constant.is_some() && args.activation != Some(ActivationArg::Linear) {
         bail!("--activation-time-constant sets the linear law's τ; add --activation linear");
     }
-    let activation = match law {
-        ActivationArg::Thelen2003 => ActivationDynamics::thelen_2003_default(),
-        ActivationArg::Degroote2016 => ActivationDynamics::de_groote_2016_default(),
-        ActivationArg::Linear => ActivationDynamics::linear(
+    let activation = match args.activation {
+        None => None,
+        Some(ActivationArg::Thelen2003) => Some(ActivationDynamics::thelen_2003_default()),
+        Some(ActivationArg::Degroote2016) => Some(ActivationDynamics::de_groote_2016_default()),
+        Some(ActivationArg::Linear) => Some(ActivationDynamics::linear(
             args.activation_time_constant
                 .unwrap_or(THELEN_2003_ACTIVATION_TIME_CONSTANT),
-        )?,
+        )?),
     };
     let mut drives = Vec::with_capacity(model.muscles().len());
     let mut patterns = Vec::with_capacity(model.muscles().len());
+    let mut choices = Vec::with_capacity(model.muscles().len());
     for (m, muscle) in model.muscles().iter().enumerate() {
-        let Some(parameters) = muscle.physiology.map(|p| p.parameters) else {
+        let whose = || format!("muscle '{}' of model '{}'", muscle.name, model.name());
+        let Some(physiology) = &muscle.physiology else {
             bail!(
-                "muscle '{}' of model '{}' has no Hill-type parameters",
-                muscle.name,
-                model.name()
+                "{} carries no physiology (Hill-type parameters F₀, l_M0, l_s, α₀, v_max), which \
+                 --excitation needs for every muscle of the model (those not named are simulated \
+                 at rest); a model file gives it in the muscle's [muscles.physiology] table",
+                whose()
             );
+        };
+        let (curves, curves_from) = match (curves, physiology.curves) {
+            (Some(c), _) => (c, Source::Flag("--curves")),
+            (None, Some(c)) => (c, Source::Model),
+            (None, None) => bail!(
+                "{} has no curve set Borelli has (its source's curves, such as OpenSim's Millard \
+                 2012 Bézier curves, are not Borelli's); choose one for the simulation with \
+                 --curves thelen2003 or --curves degroote2016",
+                whose()
+            ),
+        };
+        let (tendon, tendon_from) = match tendon {
+            Some(t) => (t, Source::Flag("--tendon")),
+            None => (physiology.tendon, Source::Model),
+        };
+        let (activation, activation_from) = match (activation, physiology.activation) {
+            (Some(a), _) => (a, Source::Flag("--activation")),
+            (None, Some(a)) => (a, Source::Model),
+            (None, None) => bail!(
+                "{} has no activation dynamics Borelli has (its source's law is not one of \
+                 Borelli's); choose one for the simulation with --activation thelen2003, \
+                 degroote2016 or linear",
+                whose()
+            ),
         };
         let named = args.excitation.iter().find(|e| e.muscle == muscle.name);
         let excitation = match named {
@@ -258,23 +373,26 @@ fn muscle_setup(args: &FdArgs, model: &Model) -> Result<Option<MuscleSetup>> {
         };
         patterns.push(named.map_or_else(|| "rest".to_string(), |e| e.pattern.clone()));
         let unit = HillTypeMuscle {
-            parameters,
+            parameters: physiology.parameters,
             curves,
-            tendon: match tendon {
-                TendonArg::Rigid => TendonModel::Rigid,
-                TendonArg::Compliant => TendonModel::Compliant,
-            },
+            tendon,
         };
         let mut drive = MuscleDrive::new(MuscleId(m), unit, excitation);
         drive.activation_dynamics = activation;
         drives.push(drive);
+        choices.push(DriveChoice {
+            curves,
+            curves_from,
+            tendon,
+            tendon_from,
+            activation,
+            activation_from,
+        });
     }
     Ok(Some(MuscleSetup {
         drives,
         patterns,
-        curves,
-        tendon,
-        activation,
+        choices,
     }))
 }
 
@@ -683,28 +801,24 @@ fn report(
         },
     ]);
     if let Some(m) = muscles {
-        let activation = match m.activation.law() {
-            ActivationLaw::Linear => {
-                format!(
-                    "linear activation, τ {} s",
-                    m.activation.activation_time_constant()
-                )
+        // One row when every driven muscle is simulated alike, else one per kind of muscle.
+        let mut kinds: Vec<(String, Vec<&str>)> = Vec::new();
+        for (choice, name) in m.choices.iter().zip(&driven) {
+            let description = choice.describe();
+            match kinds.iter_mut().find(|(d, _)| *d == description) {
+                Some((_, names)) => names.push(name),
+                None => kinds.push((description, vec![name])),
             }
-            _ => format!(
-                "{:?} activation, τ_act {} s, τ_deact {} s",
-                m.activation.law(),
-                m.activation.activation_time_constant(),
-                m.activation.deactivation_time_constant()
-            ),
-        };
-        summary.push(vec![
-            "muscles".into(),
-            format!(
-                "{} curves, {} tendon, {activation}",
-                m.curves.name(),
-                tendon_word(m.tendon)
-            ),
-        ]);
+        }
+        let single = kinds.len() == 1;
+        for (description, names) in kinds {
+            let label = if single {
+                "muscles".to_string()
+            } else {
+                format!("muscles {}", names.join(", "))
+            };
+            summary.push(vec![label, description]);
+        }
     }
     summary.push(vec![
         "energy drift".into(),
@@ -849,13 +963,8 @@ fn report(
             },
             "tolerance": matches!(settings.integrator, Integrator::DormandPrince(_)).then_some(args.tolerance),
             "limit_springs": settings.limits.enabled,
-            "muscles": muscles.map(|m| json!({
-                "curves": m.curves.name(),
-                "tendon": tendon_word(m.tendon),
-                "activation": format!("{:?}", m.activation.law()),
-                "activation_time_constant_s": m.activation.activation_time_constant(),
-                "deactivation_time_constant_s": m.activation.deactivation_time_constant(),
-            })),
+            "muscles": muscles.map(|m| driven.iter().zip(&m.choices)
+                .map(|(name, choice)| (name.to_string(), choice.json())).collect::<Map<_, _>>()),
         },
         "inputs": {
             "torques": model.coordinates().iter().filter(|c| torques[c.v_index] != 0.0)
@@ -910,10 +1019,10 @@ fn report(
     Report { json, tables }.print(global.format)
 }
 
-fn tendon_word(tendon: TendonArg) -> &'static str {
+fn tendon_word(tendon: TendonModel) -> &'static str {
     match tendon {
-        TendonArg::Rigid => "rigid",
-        TendonArg::Compliant => "compliant",
+        TendonModel::Rigid => "rigid",
+        TendonModel::Compliant => "compliant",
     }
 }
 
