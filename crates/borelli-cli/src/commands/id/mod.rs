@@ -3,18 +3,20 @@
 //! muscle tensions and structural reactions instead, the d'Alembert inertial loads added to the
 //! statics equilibrium equations. In one state or along a trajectory.
 
+mod trial;
+
 use std::fs;
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use borelli_core::dynamics::{dynamic_muscle_forces, joint_wrench, rnea};
 use borelli_core::kinematics::forward_kinematics;
+use borelli_core::loads::{ExternalLoad, Wrench};
 use borelli_core::model::{Coordinate, Data, JointId, Model, MuscleId};
 use borelli_core::motion::TrajectorySpec;
 use borelli_core::spatial::Vec3;
 use borelli_core::statics::{
-    ContractionType, EquilibriumOptions, ExternalLoad, MuscleForceMethod, MuscleForceSolution,
-    StaticsIssue, Wrench,
+    ContractionType, EquilibriumOptions, MuscleForceMethod, MuscleForceSolution, StaticsIssue,
 };
 use clap::{Args, ValueEnum};
 use serde_json::{json, Map, Value};
@@ -373,7 +375,7 @@ pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
         if args.samples.is_some() {
             bail!("--samples applies to a motion (--trajectory) only");
         }
-        return super::id_trial::run(args, global);
+        return trial::run(args, global);
     }
     let model = args.model.load()?;
     let loads = resolve_loads(&model, &args.loads)?;
