@@ -10,14 +10,21 @@ use borelli_core::model::{
     MuscleCapacity, MuscleSpec, PathPointKind, PathPointSpec, PathWrapSpec, PointKind, PointSpec,
     Quadrant, TransformAxis, WrapMethod, WrapObjectSpec, WrapShape,
 };
+use borelli_core::muscle::{
+    ActivationDynamics, CurveSet, DeGroote2016Curves, MusclePhysiology, MuscleTendonParameters,
+    TendonModel, Thelen2003Curves, DE_GROOTE_2016_ACTIVATION_TIME_CONSTANT,
+    DE_GROOTE_2016_DEACTIVATION_TIME_CONSTANT, DE_GROOTE_2016_TANH_STEEPNESS,
+    THELEN_2003_ACTIVATION_TIME_CONSTANT, THELEN_2003_DEACTIVATION_TIME_CONSTANT,
+};
 use borelli_core::spatial::{rotation_about, Mat3, Transform, Vec3};
 use serde::Deserialize;
 use toml::Spanned;
 
 use super::error::{Location, ModelFileError};
 use super::schema::{
-    BodyEntry, CoordinateEntry, InertiaEntry, JointEntry, JointType, LocationEntry, ModelFile,
-    MuscleEntry, PointKindEntry, ShapeEntry, TransformAxisEntry,
+    ActivationEntry, BodyEntry, CoordinateEntry, CurvesEntry, InertiaEntry, JointEntry, JointType,
+    LocationEntry, ModelFile, MuscleEntry, PhysiologyEntry, PointKindEntry, ShapeEntry,
+    TendonEntry, TransformAxisEntry,
 };
 
 /// The most bodies a model file may define. Whole-body musculoskeletal models have tens of bodies;
@@ -280,14 +287,112 @@ impl Reader<'_> {
         for muscle in &file.muscles {
             let m = muscle.get_ref();
             places.add("muscle", &m.name, muscle.span());
-            let spec = self.muscle_spec(m, &muscle.span(), file)?;
-            builder.add_muscle(spec.with_capacity(MuscleCapacity {
-                pcsa: m.pcsa_cm2.map(|a| a * 1e-4),
-                max_isometric_force: m.max_isometric_force,
-                pennation_angle: m.pennation_deg.unwrap_or(0.0).to_radians(),
-            }));
+            let mut spec =
+                self.muscle_spec(m, &muscle.span(), file)?
+                    .with_capacity(MuscleCapacity {
+                        pcsa: m.pcsa_cm2.map(|a| a * 1e-4),
+                        max_isometric_force: m.max_isometric_force,
+                        pennation_angle: m.pennation_deg.unwrap_or(0.0).to_radians(),
+                    });
+            if let Some(entry) = &m.physiology {
+                spec = spec.with_physiology(self.physiology(&m.name, entry)?);
+            }
+            builder.add_muscle(spec);
         }
         Ok((builder, places))
+    }
+
+    /// A `[muscles.physiology]` table in SI, its parameters, curves and time constants checked;
+    /// an error names the muscle, the table's line and the value at fault.
+    fn physiology(
+        &self,
+        muscle: &str,
+        entry: &Spanned<PhysiologyEntry>,
+    ) -> Result<MusclePhysiology, ModelFileError> {
+        let p = entry.get_ref();
+        let fail = |what: String| {
+            self.invalid(
+                &entry.span(),
+                format!("muscle '{muscle}'"),
+                format!("physiology: {what}"),
+            )
+        };
+        let curves = p.curves.map(|c| match c {
+            CurvesEntry::Thelen2003 {
+                active_shape,
+                passive_shape,
+                passive_strain_at_one_norm_force,
+                tendon_strain_at_one_norm_force,
+                force_velocity_curvature,
+                lengthening_plateau,
+            } => {
+                let d = Thelen2003Curves::default();
+                CurveSet::Thelen2003(Thelen2003Curves {
+                    active_shape: active_shape.unwrap_or(d.active_shape),
+                    passive_shape: passive_shape.unwrap_or(d.passive_shape),
+                    passive_strain_at_one_norm_force: passive_strain_at_one_norm_force
+                        .unwrap_or(d.passive_strain_at_one_norm_force),
+                    tendon_strain_at_one_norm_force: tendon_strain_at_one_norm_force
+                        .unwrap_or(d.tendon_strain_at_one_norm_force),
+                    force_velocity_curvature: force_velocity_curvature
+                        .unwrap_or(d.force_velocity_curvature),
+                    lengthening_plateau: lengthening_plateau.unwrap_or(d.lengthening_plateau),
+                })
+            }
+            CurvesEntry::DeGroote2016 {
+                passive_strain_at_one_norm_force,
+                tendon_strain_at_one_norm_force,
+            } => {
+                let d = DeGroote2016Curves::default();
+                CurveSet::DeGroote2016(DeGroote2016Curves {
+                    passive_strain_at_one_norm_force: passive_strain_at_one_norm_force
+                        .unwrap_or(d.passive_strain_at_one_norm_force),
+                    tendon_strain_at_one_norm_force: tendon_strain_at_one_norm_force
+                        .unwrap_or(d.tendon_strain_at_one_norm_force),
+                })
+            }
+        });
+        let activation = match p.activation {
+            None => None,
+            Some(ActivationEntry::Thelen2003 {
+                activation_time_constant,
+                deactivation_time_constant,
+            }) => Some(ActivationDynamics::thelen_2003(
+                activation_time_constant.unwrap_or(THELEN_2003_ACTIVATION_TIME_CONSTANT),
+                deactivation_time_constant.unwrap_or(THELEN_2003_DEACTIVATION_TIME_CONSTANT),
+            )),
+            Some(ActivationEntry::DeGroote2016 {
+                activation_time_constant,
+                deactivation_time_constant,
+                tanh_steepness,
+            }) => Some(ActivationDynamics::de_groote_2016(
+                activation_time_constant.unwrap_or(DE_GROOTE_2016_ACTIVATION_TIME_CONSTANT),
+                deactivation_time_constant.unwrap_or(DE_GROOTE_2016_DEACTIVATION_TIME_CONSTANT),
+                tanh_steepness.unwrap_or(DE_GROOTE_2016_TANH_STEEPNESS),
+            )),
+            Some(ActivationEntry::Linear { time_constant }) => {
+                Some(ActivationDynamics::linear(time_constant))
+            }
+        }
+        .transpose()
+        .map_err(|e| fail(format!("activation: {e}")))?;
+        let physiology = MusclePhysiology {
+            parameters: MuscleTendonParameters {
+                max_isometric_force: p.max_isometric_force,
+                optimal_fibre_length: p.optimal_fibre_length,
+                tendon_slack_length: p.tendon_slack_length,
+                pennation_at_optimum: p.pennation_at_optimum_deg.to_radians(),
+                max_contraction_velocity: p.max_contraction_velocity,
+            },
+            curves,
+            tendon: match p.tendon {
+                TendonEntry::Rigid => TendonModel::Rigid,
+                TendonEntry::Compliant => TendonModel::Compliant,
+            },
+            activation,
+        };
+        physiology.validate().map_err(|e| fail(e.to_string()))?;
+        Ok(physiology)
     }
 
     /// A muscle's path points, each fixed unless a `conditional` or `moving` entry names it,

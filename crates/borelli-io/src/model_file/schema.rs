@@ -286,6 +286,114 @@ pub struct MuscleEntry {
     /// Wrap surfaces the path wraps over, in order.
     #[serde(default)]
     pub wraps: Vec<WrapEntry>,
+    /// The Hill-type description a forward simulation drives it with.
+    #[serde(default)]
+    pub physiology: Option<Spanned<PhysiologyEntry>>,
+}
+
+/// A `[muscles.physiology]` table: the muscle's Hill-type parameters (Zajac 1989), its normalized
+/// curves, its tendon and its excitation-to-activation dynamics (NotesBook chapter 3).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PhysiologyEntry {
+    /// Maximum isometric fibre force F₀, N.
+    pub max_isometric_force: f64,
+    /// Optimal fibre length l_M0, m.
+    pub optimal_fibre_length: f64,
+    /// Tendon slack length l_s, m.
+    pub tendon_slack_length: f64,
+    /// Pennation angle α₀ at optimal fibre length, degrees; default 0.
+    #[serde(default)]
+    pub pennation_at_optimum_deg: f64,
+    /// Maximum contraction velocity, optimal fibre lengths per second; default 10.
+    #[serde(default = "default_max_contraction_velocity")]
+    pub max_contraction_velocity: f64,
+    /// `rigid` or `compliant`.
+    pub tendon: TendonEntry,
+    /// The curve set and its parameters; absent when the source's curves are not Borelli's (a
+    /// simulation then needs a set chosen for it).
+    #[serde(default)]
+    pub curves: Option<CurvesEntry>,
+    /// The activation law and its time constants; absent when the source's law is not Borelli's.
+    #[serde(default)]
+    pub activation: Option<ActivationEntry>,
+}
+
+fn default_max_contraction_velocity() -> f64 {
+    10.0
+}
+
+/// How a muscle's tendon is modelled.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TendonEntry {
+    /// Inextensible: the fibre length follows the path.
+    Rigid,
+    /// Elastic: the fibre length is a state, with the tendon's force–strain curve.
+    Compliant,
+}
+
+/// `curves = { type = "thelen2003", ... }` or `{ type = "degroote2016", ... }`: a published set,
+/// each parameter defaulting to the published value.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(tag = "type", deny_unknown_fields)]
+pub enum CurvesEntry {
+    /// Thelen (2003), OpenSim's `Thelen2003Muscle`.
+    #[serde(rename = "thelen2003")]
+    Thelen2003 {
+        /// Active force–length width γ; default 0.45.
+        active_shape: Option<f64>,
+        /// Passive exponential shape factor k_PE; default 4.
+        passive_shape: Option<f64>,
+        /// Fibre strain at which the passive force is F₀; default 0.6.
+        passive_strain_at_one_norm_force: Option<f64>,
+        /// Tendon strain at which the tendon force is F₀; default 0.04.
+        tendon_strain_at_one_norm_force: Option<f64>,
+        /// Force–velocity curvature A_f; default 0.25.
+        force_velocity_curvature: Option<f64>,
+        /// Eccentric force plateau, units of F₀; default 1.4.
+        lengthening_plateau: Option<f64>,
+    },
+    /// De Groote et al. (2016), OpenSim's `DeGrooteFregly2016Muscle`.
+    #[serde(rename = "degroote2016")]
+    DeGroote2016 {
+        /// Fibre strain at which the passive force reaches F₀; default 0.6.
+        passive_strain_at_one_norm_force: Option<f64>,
+        /// Tendon strain at which the tendon force is F₀; default 0.049.
+        tendon_strain_at_one_norm_force: Option<f64>,
+    },
+}
+
+/// `activation = { law = "thelen2003", activation_time_constant, deactivation_time_constant }`,
+/// `{ law = "degroote2016", ..., tanh_steepness }` or `{ law = "linear", time_constant }`, s; the
+/// time constants default to the law's published ones (linear: required).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(tag = "law", deny_unknown_fields)]
+pub enum ActivationEntry {
+    /// Thelen 2003: τ_act default 0.015 s, τ_deact 0.05 s.
+    #[serde(rename = "thelen2003")]
+    Thelen2003 {
+        /// τ_act, s.
+        activation_time_constant: Option<f64>,
+        /// τ_deact, s.
+        deactivation_time_constant: Option<f64>,
+    },
+    /// De Groote 2016: τ_act default 0.015 s, τ_deact 0.06 s, tanh steepness 10.
+    #[serde(rename = "degroote2016")]
+    DeGroote2016 {
+        /// τ_act, s.
+        activation_time_constant: Option<f64>,
+        /// τ_deact, s.
+        deactivation_time_constant: Option<f64>,
+        /// The steepness b of the tanh blend, dimensionless.
+        tanh_steepness: Option<f64>,
+    },
+    /// `da/dt = (u − a)/τ`.
+    #[serde(rename = "linear")]
+    Linear {
+        /// τ, s.
+        time_constant: f64,
+    },
 }
 
 /// One `[[muscles.conditional]]` entry: `point` takes part while `coordinate` lies in the range,

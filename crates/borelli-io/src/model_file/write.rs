@@ -6,11 +6,12 @@ use borelli_core::model::{
     Coordinate, CoordinateFunction, CoordinateKind, JointKind, Model, Muscle, PathPointKind,
     PointKind, Quadrant, TransformAxis, WrapMethod, WrapShape,
 };
+use borelli_core::muscle::{ActivationLaw, CurveSet, MusclePhysiology, TendonModel};
 use borelli_core::spatial::{Mat3, Transform, Vec3};
 
 /// Writes `model` as a Borelli model file (TOML): bodies in tree order (ground left out, as every
 /// model has it), joints with their coordinates, coordinate couplers, points, muscles (their
-/// conditional and moving path points and their wraps) and wrap surfaces. Rotational ranges, defaults and frame
+/// physiology, their conditional and moving path points and their wraps) and wrap surfaces. Rotational ranges, defaults and frame
 /// orientations are written in degrees, everything else in SI, so the text reads back with
 /// [`super::read_model_str`] into the same model (up to rounding of the degree values to 13
 /// significant digits).
@@ -158,6 +159,9 @@ fn write_all(model: &Model, out: &mut String) -> std::fmt::Result {
                 number(c.pennation_angle.to_degrees())
             )?;
         }
+        if let Some(physiology) = &muscle.physiology {
+            write_physiology(physiology, out)?;
+        }
         write_path_points(model, muscle, out)?;
     }
     for w in model.wrap_objects() {
@@ -200,6 +204,99 @@ fn write_all(model: &Model, out: &mut String) -> std::fmt::Result {
             Quadrant::Negative(a) => format!("-{}", axis(a)),
         };
         writeln!(out, "quadrant = {}", string(&quadrant))?;
+    }
+    Ok(())
+}
+
+/// A muscle's `[muscles.physiology]` table: every parameter written out, so that the file reads
+/// back to the same physiology whatever the published defaults.
+fn write_physiology(physiology: &MusclePhysiology, out: &mut String) -> std::fmt::Result {
+    let p = &physiology.parameters;
+    writeln!(out, "[muscles.physiology]")?;
+    writeln!(
+        out,
+        "max_isometric_force = {}   # N",
+        number(p.max_isometric_force)
+    )?;
+    writeln!(
+        out,
+        "optimal_fibre_length = {}   # m",
+        number(p.optimal_fibre_length)
+    )?;
+    writeln!(
+        out,
+        "tendon_slack_length = {}   # m",
+        number(p.tendon_slack_length)
+    )?;
+    writeln!(
+        out,
+        "pennation_at_optimum_deg = {}",
+        number(p.pennation_at_optimum.to_degrees())
+    )?;
+    writeln!(
+        out,
+        "max_contraction_velocity = {}   # optimal fibre lengths per second",
+        number(p.max_contraction_velocity)
+    )?;
+    let tendon = match physiology.tendon {
+        TendonModel::Rigid => "rigid",
+        TendonModel::Compliant => "compliant",
+    };
+    writeln!(out, "tendon = {}", string(tendon))?;
+    match &physiology.curves {
+        Some(CurveSet::Thelen2003(c)) => writeln!(
+            out,
+            "curves = {{ type = \"thelen2003\", active_shape = {}, passive_shape = {}, \
+             passive_strain_at_one_norm_force = {}, tendon_strain_at_one_norm_force = {}, \
+             force_velocity_curvature = {}, lengthening_plateau = {} }}",
+            number(c.active_shape),
+            number(c.passive_shape),
+            number(c.passive_strain_at_one_norm_force),
+            number(c.tendon_strain_at_one_norm_force),
+            number(c.force_velocity_curvature),
+            number(c.lengthening_plateau)
+        )?,
+        Some(CurveSet::DeGroote2016(c)) => writeln!(
+            out,
+            "curves = {{ type = \"degroote2016\", passive_strain_at_one_norm_force = {}, \
+             tendon_strain_at_one_norm_force = {} }}",
+            number(c.passive_strain_at_one_norm_force),
+            number(c.tendon_strain_at_one_norm_force)
+        )?,
+        None => writeln!(
+            out,
+            "# curves: the source's are not one of Borelli's sets; a simulation chooses one"
+        )?,
+    }
+    match &physiology.activation {
+        Some(a) => {
+            let fields = match a.law() {
+                ActivationLaw::Linear => {
+                    format!(
+                        "law = \"linear\", time_constant = {}",
+                        number(a.activation_time_constant())
+                    )
+                }
+                ActivationLaw::Thelen2003 => format!(
+                    "law = \"thelen2003\", activation_time_constant = {}, \
+                     deactivation_time_constant = {}",
+                    number(a.activation_time_constant()),
+                    number(a.deactivation_time_constant())
+                ),
+                ActivationLaw::DeGroote2016 => format!(
+                    "law = \"degroote2016\", activation_time_constant = {}, \
+                     deactivation_time_constant = {}, tanh_steepness = {}",
+                    number(a.activation_time_constant()),
+                    number(a.deactivation_time_constant()),
+                    number(a.tanh_steepness())
+                ),
+            };
+            writeln!(out, "activation = {{ {fields} }}   # s")?;
+        }
+        None => writeln!(
+            out,
+            "# activation: the source's law is not one of Borelli's; a simulation chooses one"
+        )?,
     }
     Ok(())
 }
