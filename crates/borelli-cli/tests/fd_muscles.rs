@@ -138,6 +138,33 @@ fn a_triceps_excitation_extends_the_elbow_with_a_compliant_tendon() {
     );
 }
 
+/// The tendon force of `muscle` of the model at `path` with the elbow at `elbow_deg`, at rest and
+/// at the 1 % activation floor, from the muscle's parameters, curves and tendon in the file:
+/// the compliant tendon's equilibrium a simulation starts from.
+fn hill_force_at_rest(path: &std::path::Path, muscle: &str, elbow_deg: f64) -> f64 {
+    use borelli_core::dynamics::MINIMUM_ACTIVATION;
+    use borelli_core::kinematics::{forward_kinematics, muscle_length};
+    use borelli_core::model::Data;
+    let model = borelli_io::load_model(&path.display().to_string(), &Default::default())
+        .unwrap()
+        .model;
+    let mut q = model.default_configuration();
+    let elbow = model.coordinate(model.coordinate_id("r_elbow_flex").unwrap());
+    q[elbow.q_index.unwrap()] = elbow_deg.to_radians();
+    let mut data = Data::new(&model);
+    forward_kinematics(&model, &mut data, &q).unwrap();
+    let id = model.muscle_id(muscle).unwrap();
+    let length = muscle_length(&model, &mut data, id);
+    let unit = model
+        .muscle(id)
+        .physiology
+        .unwrap()
+        .hill_type_muscle(borelli_core::muscle::CurveSet::thelen2003());
+    unit.equilibrium(length, 0.0, MINIMUM_ACTIVATION)
+        .unwrap()
+        .tendon_force()
+}
+
 #[test]
 fn arm26s_long_biceps_driven_with_its_own_physiology_pulls_harder_and_flexes_the_elbow() {
     let Some(path) = shared::shared_file("fixtures/opensim/arm26/arm26.osim") else {
@@ -171,6 +198,12 @@ fn arm26s_long_biceps_driven_with_its_own_physiology_pulls_harder_and_flexes_the
         "{activation:?}"
     );
     assert!((5.0..7.0).contains(&force[0]), "{force:?}");
+    let hill = hill_force_at_rest(&path, "BIClong", 90.0);
+    assert!(
+        (force[0] - hill).abs() <= 1e-9 * hill,
+        "{} against {hill}",
+        force[0]
+    );
     assert!((9.0..13.0).contains(&force[10]), "{force:?}");
     let peak = force.iter().copied().fold(0.0, f64::max);
     assert!((400.0..560.0).contains(&peak), "{force:?}");
