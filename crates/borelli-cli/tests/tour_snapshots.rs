@@ -50,10 +50,11 @@ fn redact(text: &str, tmp: &Path, shared: Option<&Path>) -> String {
     // A line that names a time per frame: the IK summary's rows.
     let rows = Regex::new(r"(?m)^(\s*(?:whole run, )?ms per frame\s+)\S+").unwrap();
     let text = rows.replace_all(&text, "${1}[ms]");
-    // The ID summary's row under its header: frames, first, last, then the two timings.
+    // The ID summary's row under its header: frames, first, last, then the two timings, with the
+    // padding before them, which a timing's width changes.
     let id_row =
-        Regex::new(r"(?m)^(\s+\d+\s+-?\d+\.\d+\s+-?\d+\.\d+\s+)\d+\.\d+(\s+)\d+\.\d+").unwrap();
-    id_row.replace_all(&text, "${1}[ms]${2}[ms]").into_owned()
+        Regex::new(r"(?m)^(\s+\d+\s+-?\d+\.\d+\s+-?\d+\.\d+)\s+\d+\.\d+\s+\d+\.\d+").unwrap();
+    id_row.replace_all(&text, "${1}  [ms]  [ms]").into_owned()
 }
 
 /// JSON keys whose values are timings.
