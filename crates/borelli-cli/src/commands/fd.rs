@@ -7,7 +7,7 @@
 use std::fs;
 use std::path::PathBuf;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{anyhow, bail, Context, Result};
 use borelli_core::dynamics::{
     simulate, DormandPrinceSettings, Drive, Inputs, IntegrationError, Integrator, LimitSprings,
     MuscleDrive, Rk4Settings, Simulation, SimulationError, SimulationSettings,
@@ -16,12 +16,15 @@ use borelli_core::kinematics::{
     forward_kinematics, forward_kinematics_acceleration, point_acceleration, KinematicsError,
 };
 use borelli_core::mechanics::acceleration_peaks;
-use borelli_core::model::{Coordinate, Data, Model, MuscleId, PointKind};
+use borelli_core::model::{Coordinate, Data, Model, PointKind};
 use borelli_core::muscle::{
-    ActivationDynamics, ActivationLaw, CurveSet, Excitation, HillTypeMuscle, TendonModel,
+    ActivationDynamics, ActivationLaw, CurveSet, Excitation, TendonModel,
     THELEN_2003_ACTIVATION_TIME_CONSTANT,
 };
 use borelli_core::spatial::Vec3;
+use borelli_io::tools::forward_dynamics::{
+    muscle_drives, ChoiceSource, Missing, MuscleDriveError, PhysiologyOverrides,
+};
 use clap::{Args, ValueEnum};
 use serde_json::{json, Map, Value};
 
@@ -135,7 +138,7 @@ pub struct FdArgs {
     #[arg(long)]
     pub no_limits: bool,
     /// Directory the files are written into (created if missing).
-    #[arg(long, short, value_name = "DIR", default_value = "borelli-output")]
+    #[arg(long, short, value_name = "DIR", default_value = "borelli-output/fd")]
     pub output: PathBuf,
 }
 
@@ -260,9 +263,9 @@ struct MuscleSetup {
     choices: Vec<DriveChoice>,
 }
 
-/// The muscles --excitation drives: every muscle of the model, each with its physiology from the
-/// model, its curves, tendon or activation replaced by --curves, --tendon or --activation when
-/// given.
+/// The muscles --excitation drives ([`muscle_drives`]): every muscle of the model, each with its
+/// physiology from the model, its curves, tendon or activation replaced by --curves, --tendon or
+/// --activation when given.
 fn muscle_setup(args: &FdArgs, model: &Model) -> Result<Option<MuscleSetup>> {
     if args.excitation.is_empty() {
         for (given, flag) in [
@@ -283,112 +286,73 @@ fn muscle_setup(args: &FdArgs, model: &Model) -> Result<Option<MuscleSetup>> {
     if !args.tension.is_empty() {
         bail!("--tension and --excitation both set the muscles' forces; give one of them");
     }
-    if model.muscles().is_empty() {
-        bail!(
-            "model '{}' has no muscles, so no Hill-type muscle parameters for --excitation to drive",
-            model.name()
-        );
-    }
-    let mut seen: Vec<&str> = Vec::new();
-    for e in &args.excitation {
-        if seen.contains(&e.muscle.as_str()) {
-            bail!(
-                "--excitation: muscle '{}' is given more than once",
-                e.muscle
-            );
-        }
-        seen.push(&e.muscle);
-        if model.muscle_id(&e.muscle).is_none() {
-            bail!(
-                "--excitation {}={}: model '{}' has no muscle named '{}'; its muscles are: {}",
-                e.muscle,
-                e.pattern,
-                model.name(),
-                e.muscle,
-                names(model.muscles().iter().map(|m| m.name.as_str()))
-            );
-        }
-    }
-    let curves = args.curves.map(|c| match c {
-        CurvesArg::Thelen2003 => CurveSet::thelen2003(),
-        CurvesArg::Degroote2016 => CurveSet::de_groote2016(),
-    });
-    let tendon = args.tendon.map(|t| match t {
-        TendonArg::Rigid => TendonModel::Rigid,
-        TendonArg::Compliant => TendonModel::Compliant,
-    });
+    let overrides = PhysiologyOverrides {
+        curves: args.curves.map(|c| match c {
+            CurvesArg::Thelen2003 => CurveSet::thelen2003(),
+            CurvesArg::Degroote2016 => CurveSet::de_groote2016(),
+        }),
+        tendon: args.tendon.map(|t| match t {
+            TendonArg::Rigid => TendonModel::Rigid,
+            TendonArg::Compliant => TendonModel::Compliant,
+        }),
+        activation: match args.activation {
+            None => None,
+            Some(ActivationArg::Thelen2003) => Some(ActivationDynamics::thelen_2003_default()),
+            Some(ActivationArg::Degroote2016) => Some(ActivationDynamics::de_groote_2016_default()),
+            Some(ActivationArg::Linear) => Some(ActivationDynamics::linear(
+                args.activation_time_constant
+                    .unwrap_or(THELEN_2003_ACTIVATION_TIME_CONSTANT),
+            )?),
+        },
+    };
     if args.activation_time_constant.is_some() && args.activation != Some(ActivationArg::Linear) {
         bail!("--activation-time-constant sets the linear law's τ; add --activation linear");
     }
-    let activation = match args.activation {
-        None => None,
-        Some(ActivationArg::Thelen2003) => Some(ActivationDynamics::thelen_2003_default()),
-        Some(ActivationArg::Degroote2016) => Some(ActivationDynamics::de_groote_2016_default()),
-        Some(ActivationArg::Linear) => Some(ActivationDynamics::linear(
-            args.activation_time_constant
-                .unwrap_or(THELEN_2003_ACTIVATION_TIME_CONSTANT),
-        )?),
+    let excitations: Vec<(String, Excitation)> = args
+        .excitation
+        .iter()
+        .map(|e| (e.muscle.clone(), e.excitation.clone()))
+        .collect();
+    let driven = muscle_drives(model, &excitations, &overrides).map_err(|e| match &e {
+        MuscleDriveError::Lacks {
+            missing: Missing::Curves,
+            ..
+        } => anyhow!("{e} with --curves thelen2003 or --curves degroote2016"),
+        MuscleDriveError::Lacks {
+            missing: Missing::Activation,
+            ..
+        } => anyhow!("{e} with --activation thelen2003, degroote2016 or linear"),
+        MuscleDriveError::UnknownMuscle { .. } | MuscleDriveError::Twice { .. } => {
+            anyhow!("--excitation: {e}")
+        }
+        _ => anyhow!(e),
+    })?;
+    let patterns = model
+        .muscles()
+        .iter()
+        .map(|muscle| {
+            args.excitation
+                .iter()
+                .find(|e| e.muscle == muscle.name)
+                .map_or_else(|| "rest".to_string(), |e| e.pattern.clone())
+        })
+        .collect();
+    let source = |from: ChoiceSource, flag: &'static str| match from {
+        ChoiceSource::Model => Source::Model,
+        ChoiceSource::Override => Source::Flag(flag),
     };
-    let mut drives = Vec::with_capacity(model.muscles().len());
-    let mut patterns = Vec::with_capacity(model.muscles().len());
-    let mut choices = Vec::with_capacity(model.muscles().len());
-    for (m, muscle) in model.muscles().iter().enumerate() {
-        let whose = || format!("muscle '{}' of model '{}'", muscle.name, model.name());
-        let Some(physiology) = &muscle.physiology else {
-            bail!(
-                "{} carries no physiology (Hill-type parameters F₀, l_M0, l_s, α₀, v_max), which \
-                 --excitation needs for every muscle of the model (those not named are simulated \
-                 at rest); a model file gives it in the muscle's [muscles.physiology] table",
-                whose()
-            );
-        };
-        let (curves, curves_from) = match (curves, physiology.curves) {
-            (Some(c), _) => (c, Source::Flag("--curves")),
-            (None, Some(c)) => (c, Source::Model),
-            (None, None) => bail!(
-                "{} has no curve set Borelli has (its source's curves, such as OpenSim's Millard \
-                 2012 Bézier curves, are not Borelli's); choose one for the simulation with \
-                 --curves thelen2003 or --curves degroote2016",
-                whose()
-            ),
-        };
-        let (tendon, tendon_from) = match tendon {
-            Some(t) => (t, Source::Flag("--tendon")),
-            None => (physiology.tendon, Source::Model),
-        };
-        let (activation, activation_from) = match (activation, physiology.activation) {
-            (Some(a), _) => (a, Source::Flag("--activation")),
-            (None, Some(a)) => (a, Source::Model),
-            (None, None) => bail!(
-                "{} has no activation dynamics Borelli has (its source's law is not one of \
-                 Borelli's); choose one for the simulation with --activation thelen2003, \
-                 degroote2016 or linear",
-                whose()
-            ),
-        };
-        let named = args.excitation.iter().find(|e| e.muscle == muscle.name);
-        let excitation = match named {
-            Some(e) => e.excitation.clone(),
-            None => Excitation::step(0.0, 0.0)?,
-        };
-        patterns.push(named.map_or_else(|| "rest".to_string(), |e| e.pattern.clone()));
-        let unit = HillTypeMuscle {
-            parameters: physiology.parameters,
-            curves,
-            tendon,
-        };
-        let mut drive = MuscleDrive::new(MuscleId(m), unit, excitation);
-        drive.activation_dynamics = activation;
-        drives.push(drive);
-        choices.push(DriveChoice {
-            curves,
-            curves_from,
-            tendon,
-            tendon_from,
-            activation,
-            activation_from,
-        });
-    }
+    let choices = driven
+        .iter()
+        .map(|d| DriveChoice {
+            curves: d.drive.unit.curves,
+            curves_from: source(d.curves_from, "--curves"),
+            tendon: d.drive.unit.tendon,
+            tendon_from: source(d.tendon_from, "--tendon"),
+            activation: d.drive.activation_dynamics,
+            activation_from: source(d.activation_from, "--activation"),
+        })
+        .collect();
+    let drives = driven.into_iter().map(|d| d.drive).collect();
     Ok(Some(MuscleSetup {
         drives,
         patterns,

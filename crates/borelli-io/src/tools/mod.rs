@@ -9,11 +9,13 @@
 //!   (`<InverseDynamicsTool>`).
 //!
 //! Beside them, the studies every front-end runs on a model, each returning a typed,
-//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets). Their
+//! serializable result: [`inverse_pose`] (a pose that meets point and angle targets), and
+//! [`forward_dynamics`] (the muscles a forward simulation drives, each with its physiology). Their
 //! state is given by coordinate names ([`coordinates`]); their serialized results give angles in
 //! degrees under names that say so ([`units`]).
 
 pub mod coordinates;
+pub mod forward_dynamics;
 mod inverse_dynamics;
 mod inverse_kinematics;
 pub mod inverse_pose;
