@@ -4,7 +4,6 @@
 use anyhow::Result;
 use borelli_core::anatomy::Sex;
 use borelli_core::model::{Model, PointId};
-use borelli_core::models::notesbook_arm::NotesbookSubject;
 use borelli_core::models::registry::{BuiltInError, BuiltInSubject, BUILT_IN_MODELS};
 use borelli_io::opensim::OsimParts;
 use borelli_io::{load_model, LoadError, LoadedModel, ModelOption, ModelOptions};
@@ -48,22 +47,9 @@ impl Subject {
             Subject::Female => Sex::Female,
         }
     }
-
-    fn notesbook(self) -> NotesbookSubject {
-        match self {
-            Subject::Male => NotesbookSubject::AdultMale,
-            Subject::Female => NotesbookSubject::AdultFemale,
-        }
-    }
 }
 
 impl ModelArgs {
-    /// The NotesBook subject when the model is the built-in NotesBook arm or elbow.
-    pub fn notesbook_subject(&self) -> Option<NotesbookSubject> {
-        matches!(self.model.as_str(), "notesbook-arm" | "notesbook-elbow")
-            .then(|| self.subject.unwrap_or(Subject::Male).notesbook())
-    }
-
     /// How the library loads the model: the subject of a built-in model, a free-flyer root.
     pub fn options(&self) -> ModelOptions {
         ModelOptions {

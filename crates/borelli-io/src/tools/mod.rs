@@ -17,6 +17,7 @@
 //!   model or chosen segments;
 //! - [`simulate`]: a motion, profiled or along a Cartesian path, through forward kinematics
 //!   sample by sample, with the [`stick_figure`] a drawing shows;
+//! - [`forward_dynamics`]: the muscles a forward simulation drives, each with its physiology;
 //! - [`dynamics_check`]: RNEA, CRBA and ABA on a batch of [`crate::dynamics_states`], checked
 //!   against each other;
 //! - [`statics`]: muscle tensions or joint torques in a pose and along a motion, the NotesBook's
@@ -42,6 +43,7 @@ pub mod centre_of_gravity;
 pub mod coordinates;
 pub mod dynamics;
 pub mod dynamics_check;
+pub mod forward_dynamics;
 pub mod forward_kinematics;
 mod inverse_dynamics;
 mod inverse_kinematics;
