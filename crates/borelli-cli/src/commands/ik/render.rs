@@ -158,8 +158,8 @@ fn numerical_tables(n: &NumericalPose) -> Vec<Table> {
     );
     summary.push(vec!["status".into(), s.status.into()]);
     summary.push(vec!["iterations".into(), s.iterations.to_string()]);
-    summary.push(vec!["rms error (m)".into(), format!("{:.2e}", s.rms_error)]);
-    summary.push(vec!["max error (m)".into(), format!("{:.2e}", s.max_error)]);
+    summary.push(vec!["rms error (m)".into(), error_text(s.rms_error)]);
+    summary.push(vec!["max error (m)".into(), error_text(s.max_error)]);
     summary.push(vec!["admissible".into(), s.admissible.to_string()]);
     summary.push(vec!["singular".into(), s.singular.to_string()]);
     summary.push(vec!["condition number".into(), num(s.condition_number, 2)]);
@@ -291,5 +291,15 @@ impl Render for TrialOutput<'_> {
             ]);
         }
         t
+    }
+}
+
+/// A residual in metres for reading: to the tenth of a millimetre when it is that large, else in
+/// scientific notation (a reached target's 1e-12 m).
+fn error_text(metres: f64) -> String {
+    if metres.abs() >= 1e-4 {
+        format!("{metres:.4}")
+    } else {
+        format!("{metres:.2e}")
     }
 }
