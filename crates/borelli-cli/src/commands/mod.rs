@@ -12,5 +12,6 @@ pub mod id;
 pub mod ik;
 pub mod model;
 pub mod muscle;
+pub mod shared;
 pub mod simulate;
 pub mod statics;

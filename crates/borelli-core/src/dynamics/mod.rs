@@ -21,7 +21,7 @@ pub use integrate::{
     Rk4Settings,
 };
 pub use matrix_form::{matrix_form, MatrixForm};
-pub use muscle_forces::{dynamic_muscle_forces, dynamic_muscle_forces_over_motion};
+pub use muscle_forces::{dynamic_muscle_forces, dynamic_muscle_forces_over_motion, InertialLoads};
 pub use rnea::{joint_wrench, rnea};
 pub use simulate::{
     momentum, simulate, Drive, DriveFunction, EnergyDrift, ForwardDynamics, Inputs, LimitSprings,

@@ -59,8 +59,10 @@ pub fn dynamic_muscle_forces_over_motion(
     )
 }
 
-/// The d'Alembert inertial loads of the motion at each instant, after the fixed loads.
-struct InertialLoads;
+/// The d'Alembert inertial loads `−(I a + v ×* I v)` of the motion at each instant, after the fixed
+/// loads (NotesBook §6.2): the loads that turn pseudostatics into inverse dynamics.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct InertialLoads;
 
 impl VaryingLoads for InertialLoads {
     fn needs_accelerations(&self) -> bool {

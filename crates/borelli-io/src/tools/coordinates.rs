@@ -4,7 +4,7 @@
 use borelli_core::model::{Coordinate, CoordinateId, Model};
 use borelli_core::motion::{JointTrajectory, TrajectorySpec};
 
-use super::units::{to_user, unit};
+use super::units::{fixed, to_user, unit};
 use super::{Note, ToolError};
 
 /// `a, b, c`, or `(none)`.
@@ -46,23 +46,13 @@ pub fn range_note(c: &Coordinate, value: f64) -> Option<Note> {
         Note(format!(
             "{} = {} {} is outside its range [{}, {}] {}",
             c.name,
-            shown(to_user(c.kind, value)),
+            fixed(to_user(c.kind, value), 1),
             unit(c.kind),
-            shown(to_user(c.kind, c.range[0])),
-            shown(to_user(c.kind, c.range[1])),
+            fixed(to_user(c.kind, c.range[0]), 1),
+            fixed(to_user(c.kind, c.range[1]), 1),
             unit(c.kind)
         ))
     })
-}
-
-/// A number to one decimal, without `-0.0`.
-fn shown(x: f64) -> String {
-    let s = format!("{x:.1}");
-    if s == "-0.0" {
-        "0.0".into()
-    } else {
-        s
-    }
 }
 
 /// Sets the named coordinates (rad or m) in `q` (len nq), then every coupled coordinate from the
@@ -74,38 +64,36 @@ pub fn set_coordinates(
     values: &[(String, f64)],
 ) -> Result<Vec<Note>, ToolError> {
     let mut notes = Vec::new();
-    let mut seen: Vec<&str> = Vec::new();
-    for (name, value) in values {
-        if seen.contains(&name.as_str()) {
-            return Err(ToolError::Invalid(format!(
-                "coordinate '{name}' is set more than once"
-            )));
-        }
-        seen.push(name);
-        let id = find_coordinate(model, name)?;
-        if let Some(k) = model.coupler_of(id) {
-            let coupler = &model.couplers()[k];
-            let independent = &model.coordinate(coupler.independent).name;
-            return Err(ToolError::Invalid(format!(
-                "coordinate '{name}' follows '{independent}' through coupler '{}' in model '{}'; set '{independent}' instead",
-                coupler.name,
-                model.name(),
-            )));
-        }
-        let c = model.coordinate(id);
-        q[q_index(model, id)?] = *value;
-        notes.extend(range_note(c, *value));
-        if c.locked {
-            notes.push(Note(format!(
-                "{name} is locked in model '{}' at {} {}; set to {} {} anyway",
-                model.name(),
-                shown(to_user(c.kind, c.default_value)),
-                unit(c.kind),
-                shown(to_user(c.kind, *value)),
-                unit(c.kind)
-            )));
-        }
-    }
+    each_named(
+        model,
+        values,
+        |name| format!("coordinate '{name}' is set more than once"),
+        |id, name, value| {
+            if let Some(k) = model.coupler_of(id) {
+                let coupler = &model.couplers()[k];
+                let independent = &model.coordinate(coupler.independent).name;
+                return Err(ToolError::Invalid(format!(
+                    "coordinate '{name}' follows '{independent}' through coupler '{}' in model '{}'; set '{independent}' instead",
+                    coupler.name,
+                    model.name(),
+                )));
+            }
+            let c = model.coordinate(id);
+            q[q_index(model, id)?] = value;
+            notes.extend(range_note(c, value));
+            if c.locked {
+                notes.push(Note(format!(
+                    "{name} is locked in model '{}' at {} {}; set to {} {} anyway",
+                    model.name(),
+                    fixed(to_user(c.kind, c.default_value), 1),
+                    unit(c.kind),
+                    fixed(to_user(c.kind, value), 1),
+                    unit(c.kind)
+                )));
+            }
+            Ok(())
+        },
+    )?;
     model.enforce_couplers(q);
     Ok(notes)
 }
@@ -119,24 +107,42 @@ pub fn set_rates(
     what: &str,
 ) -> Result<Vec<Note>, ToolError> {
     let mut notes = Vec::new();
+    each_named(
+        model,
+        values,
+        |name| format!("the {what} of coordinate '{name}' is given more than once"),
+        |id, name, value| {
+            let c = model.coordinate(id);
+            if c.locked {
+                notes.push(Note(format!(
+                    "{name} is locked in model '{}'; its {what} is ignored there",
+                    model.name()
+                )));
+            }
+            out[c.v_index] = value;
+            Ok(())
+        },
+    )?;
+    Ok(notes)
+}
+
+/// Calls `apply` with each named value's coordinate, name and value, in order; an unknown name,
+/// or a name given again (`repeated` words the error), stops there with an error.
+fn each_named(
+    model: &Model,
+    values: &[(String, f64)],
+    repeated: impl Fn(&str) -> String,
+    mut apply: impl FnMut(CoordinateId, &str, f64) -> Result<(), ToolError>,
+) -> Result<(), ToolError> {
     let mut seen: Vec<&str> = Vec::new();
     for (name, value) in values {
         if seen.contains(&name.as_str()) {
-            return Err(ToolError::Invalid(format!(
-                "the {what} of coordinate '{name}' is given more than once"
-            )));
+            return Err(ToolError::Invalid(repeated(name)));
         }
         seen.push(name);
-        let c = model.coordinate(find_coordinate(model, name)?);
-        if c.locked {
-            notes.push(Note(format!(
-                "{name} is locked in model '{}'; its {what} is ignored there",
-                model.name()
-            )));
-        }
-        out[c.v_index] = *value;
+        apply(find_coordinate(model, name)?, name, *value)?;
     }
-    Ok(notes)
+    Ok(())
 }
 
 /// `spec` on `model`: the trajectory and the coordinates it drives, in the spec's order, with a

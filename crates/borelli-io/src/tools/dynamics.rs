@@ -7,14 +7,14 @@
 //! Inputs are SI with coordinates and load points by name; results are typed and serialize with
 //! angles in degrees under `_deg` names; what a user should know comes back as [`Note`]s.
 
-use borelli_core::dynamics::{dynamic_muscle_forces, joint_wrench, rnea};
+use borelli_core::dynamics::{dynamic_muscle_forces, joint_wrench, rnea, InertialLoads};
 use borelli_core::kinematics::forward_kinematics;
-use borelli_core::loads::{inertial_loads, ExternalLoad, Wrench};
+use borelli_core::loads::{ExternalLoad, Wrench};
 use borelli_core::model::{CoordinateKind, Data, JointId, Model, MuscleId};
 use borelli_core::motion::TrajectorySpec;
 use borelli_core::statics::{
     pseudostatics, ContractionType, EquilibriumOptions, MuscleForceMethod, MuscleForceSolution,
-    StaticsError, StaticsIssue, VaryingLoads,
+    StaticsIssue,
 };
 use serde::ser::SerializeMap;
 use serde::{Serialize, Serializer};
@@ -22,8 +22,11 @@ use serde::{Serialize, Serializer};
 use super::coordinates::{resolve_trajectory, set_coordinates, set_rates};
 use super::loads::{resolve_loads, LoadSummary, PointLoad};
 use super::muscle_method::MuscleMethod;
-use super::statics::{motion_event, range_and_peak, torque_unit, CoordinateRef, MotionEvent};
-use super::units::{to_user, unit, Named};
+use super::statics::{
+    motion_event, named_columns, range_and_peak, reaction_series, torque_unit, CoordinateRef,
+    CoordinateTorque, CoordinateTorques, MotionEvent, SampleProgress,
+};
+use super::units::{fixed, to_user, unit, Named};
 use super::{Note, Progress, ToolError};
 
 /// The sign convention of inverse dynamics' joint wrenches and reactions.
@@ -129,33 +132,6 @@ impl CentredWrench {
     }
 }
 
-/// A coordinate's generalized force.
-#[derive(Debug, Clone, PartialEq)]
-pub struct GeneralizedForce {
-    /// The coordinate.
-    pub coordinate: String,
-    /// N·m or N.
-    pub value: f64,
-    /// `N·m` or `N`.
-    pub unit: &'static str,
-    /// Whether the coordinate is locked (the joint holds it).
-    pub locked: bool,
-}
-
-/// Generalized forces by coordinate, serialized as `{"elbow_flexion": τ}`.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct GeneralizedForces(pub Vec<GeneralizedForce>);
-
-impl Serialize for GeneralizedForces {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut map = s.serialize_map(Some(self.0.len()))?;
-        for t in &self.0 {
-            map.serialize_entry(&t.coordinate, &t.value)?;
-        }
-        map.end()
-    }
-}
-
 /// Inverse dynamics in one state.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StateDynamics {
@@ -170,7 +146,7 @@ pub struct StateDynamics {
     /// The state.
     pub coordinates: StateCoordinates,
     /// Generalized forces an actuator at each coordinate supplies (RNEA).
-    pub torques: GeneralizedForces,
+    pub torques: CoordinateTorques,
     /// Every joint's wrench on the subtree it carries, its actuators' torque included.
     pub joint_wrenches: Named<CentredWrench>,
     /// [`ID_REACTION_CONVENTION`].
@@ -262,17 +238,6 @@ fn solve(
 }
 
 fn issue_words(model: &Model, issue: &StaticsIssue) -> String {
-    let fixed = |x: f64, d: usize| {
-        let s = format!("{x:.d$}");
-        if s.trim_start_matches('-')
-            .chars()
-            .all(|c| c == '0' || c == '.')
-        {
-            s.trim_start_matches('-').to_string()
-        } else {
-            s
-        }
-    };
     match issue {
         StaticsIssue::NegativeTension { muscle, tension } => format!(
             "{} would have to push ({} N): physically impossible",
@@ -304,21 +269,6 @@ fn issue_words(model: &Model, issue: &StaticsIssue) -> String {
         #[allow(unreachable_patterns)]
         other => format!("{other:?}"),
     }
-}
-
-fn generalized_forces(model: &Model, tau: &[f64]) -> GeneralizedForces {
-    GeneralizedForces(
-        model
-            .coordinates()
-            .iter()
-            .map(|c| GeneralizedForce {
-                coordinate: c.name.clone(),
-                value: tau[c.v_index],
-                unit: torque_unit(c.kind),
-                locked: c.locked,
-            })
-            .collect(),
-    )
 }
 
 /// Inverse dynamics of `model` in `state` under `setup` (NotesBook §6.2): τ by recursive
@@ -418,7 +368,13 @@ pub fn inverse_dynamics_state(
         gravity_m_s2: model.gravity().into(),
         loads: loads.iter().map(LoadSummary::of).collect(),
         coordinates,
-        torques: generalized_forces(model, &s.tau),
+        torques: CoordinateTorques(
+            model
+                .coordinates()
+                .iter()
+                .map(|c| CoordinateTorque::of(c, s.tau[c.v_index]))
+                .collect(),
+        ),
         reactions: muscles.is_none().then(|| joint_wrenches.clone()),
         joint_wrenches,
         sign_convention: ID_REACTION_CONVENTION,
@@ -463,48 +419,14 @@ pub struct DynamicsSeries {
 
 impl Serialize for DynamicsSeries {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let column = |rows: &[Vec<f64>], k: usize| rows.iter().map(|r| r[k]).collect::<Vec<_>>();
         let mut map = s.serialize_map(None)?;
         map.serialize_entry("time_s", &self.time)?;
-        let torques: Named<Vec<f64>> = Named(
-            self.coordinates
-                .iter()
-                .enumerate()
-                .map(|(k, c)| (c.name.clone(), column(&self.torques, k)))
-                .collect(),
-        );
-        map.serialize_entry("torques", &torques)?;
+        let names: Vec<String> = self.coordinates.iter().map(|c| c.name.clone()).collect();
+        map.serialize_entry("torques", &named_columns(&names, &self.torques))?;
         if let Some((names, t)) = &self.tensions {
-            let tensions: Named<Vec<f64>> = Named(
-                names
-                    .iter()
-                    .enumerate()
-                    .map(|(k, n)| (n.clone(), column(t, k)))
-                    .collect(),
-            );
-            map.serialize_entry("tensions_n", &tensions)?;
+            map.serialize_entry("tensions_n", &named_columns(names, t))?;
         }
-        #[derive(Serialize)]
-        struct Reactions {
-            force_n: Vec<[f64; 3]>,
-            moment_nm: Vec<[f64; 3]>,
-        }
-        let reactions: Named<Reactions> = Named(
-            self.joints
-                .iter()
-                .enumerate()
-                .map(|(k, j)| {
-                    (
-                        j.clone(),
-                        Reactions {
-                            force_n: self.reactions.iter().map(|r| r[k].force.into()).collect(),
-                            moment_nm: self.reactions.iter().map(|r| r[k].moment.into()).collect(),
-                        },
-                    )
-                })
-                .collect(),
-        );
-        map.serialize_entry("reactions", &reactions)?;
+        map.serialize_entry("reactions", &reaction_series(&self.joints, &self.reactions))?;
         map.end()
     }
 }
@@ -614,15 +536,12 @@ pub fn inverse_dynamics_motion(
     let mut events = Vec::new();
     let mut pushing_samples = 0;
     if let Some(method) = &method {
-        let mut inertial = InertialLoadsWithProgress {
+        let mut inertial = SampleProgress {
             samples: n,
-            done: 0,
-            progress: &mut |done| {
-                progress(Progress {
-                    done: n + done,
-                    total: steps,
-                })
-            },
+            offset: n,
+            total: steps,
+            inertial: Some(InertialLoads),
+            progress: &mut *progress,
         };
         let run = pseudostatics(
             model,
@@ -724,36 +643,6 @@ pub fn inverse_dynamics_motion(
     })
 }
 
-/// The d'Alembert inertial loads of the motion at each instant (as core's
-/// `dynamic_muscle_forces_over_motion` adds them), counting the samples as pseudostatics solves
-/// them in order before it locates events between them.
-struct InertialLoadsWithProgress<'a> {
-    samples: usize,
-    done: usize,
-    progress: &'a mut dyn FnMut(usize),
-}
-
-impl VaryingLoads for InertialLoadsWithProgress<'_> {
-    fn needs_accelerations(&self) -> bool {
-        true
-    }
-
-    fn add_loads(
-        &mut self,
-        _time: f64,
-        model: &Model,
-        data: &Data,
-        loads: &mut Vec<ExternalLoad>,
-    ) -> Result<(), StaticsError> {
-        loads.extend(inertial_loads(model, data));
-        if self.done < self.samples {
-            self.done += 1;
-            (self.progress)(self.done);
-        }
-        Ok(())
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -813,7 +702,7 @@ mod tests {
             .iter()
             .find(|t| t.coordinate == "elbow_flexion")
             .unwrap();
-        assert!((elbow.value - 11.0037).abs() < 1e-3, "{}", elbow.value);
+        assert!((elbow.torque - 11.0037).abs() < 1e-3, "{}", elbow.torque);
         assert!(r.muscles.is_none() && r.reactions.is_some());
     }
 

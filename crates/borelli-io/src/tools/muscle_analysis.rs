@@ -941,13 +941,13 @@ fn fibre_states(
 mod tests {
     use super::*;
 
-    /// The NotesBook elbow flexing at 90°/s from 10° to 100° over 1 s, sampled at 100 Hz, as an
-    /// IK result in degrees would give it.
-    fn elbow_flexion() -> (LoadedModel, Table) {
+    /// The tool on the NotesBook elbow flexing at 90°/s from 10° to 100° over 1 s, sampled at
+    /// 100 Hz, as an IK result in degrees would give it.
+    fn elbow_flexion_tool() -> MuscleAnalysisTool {
         let model = load_model("notesbook-elbow", &ModelOptions::default()).unwrap();
         let times: Vec<f64> = (0..=100).map(|i| 0.01 * i as f64).collect();
         let angles = times.iter().map(|t| 10.0 + 90.0 * t).collect();
-        let table = Table::new(
+        let motion = Table::new(
             "elbow",
             vec!["elbow_flexion".into()],
             times,
@@ -955,7 +955,13 @@ mod tests {
             true,
         )
         .unwrap();
-        (model, table)
+        MuscleAnalysisTool::new(
+            model,
+            &motion,
+            "elbow.mot",
+            &MeasuredMotionSettings::default(),
+        )
+        .unwrap()
     }
 
     fn table<'a>(results: &'a MuscleAnalysisResults, quantity: &str) -> &'a Table {
@@ -969,14 +975,7 @@ mod tests {
 
     #[test]
     fn a_measured_motion_of_a_built_in_model_gives_moment_arms_as_minus_the_length_slope() {
-        let (model, motion) = elbow_flexion();
-        let tool = MuscleAnalysisTool::new(
-            model,
-            &motion,
-            "elbow.mot",
-            &MeasuredMotionSettings::default(),
-        )
-        .unwrap();
+        let tool = elbow_flexion_tool();
         let results = tool.run(&mut |_| {}).unwrap();
         assert_eq!(results.times.len(), 101);
         let lengths = table(&results, "Length");
@@ -1024,14 +1023,7 @@ mod tests {
 
     #[test]
     fn the_muscle_and_coordinate_lists_choose_the_columns_and_the_tables() {
-        let (model, motion) = elbow_flexion();
-        let mut tool = MuscleAnalysisTool::new(
-            model,
-            &motion,
-            "elbow.mot",
-            &MeasuredMotionSettings::default(),
-        )
-        .unwrap();
+        let mut tool = elbow_flexion_tool();
         tool.set_muscle_list(&["triceps".into()]).unwrap();
         tool.set_moment_arm_coordinate_list(&["elbow_flexion".into()])
             .unwrap();
@@ -1062,14 +1054,7 @@ mod tests {
 
     #[test]
     fn tables_are_written_as_opensim_names_them_into_a_new_results_directory() {
-        let (model, motion) = elbow_flexion();
-        let mut tool = MuscleAnalysisTool::new(
-            model,
-            &motion,
-            "elbow.mot",
-            &MeasuredMotionSettings::default(),
-        )
-        .unwrap();
+        let mut tool = elbow_flexion_tool();
         tool.set_compute_moments(false);
         let dir = tempfile::tempdir().unwrap();
         let results_directory = dir.path().join("results/muscles");

@@ -8,9 +8,12 @@
 //! angles in degrees under `_deg` names ([`super::units`]); what a user should know is returned
 //! as [`Note`]s and as words in the results (events, issues), never printed.
 
+use borelli_core::dynamics::InertialLoads;
 use borelli_core::kinematics::{forward_kinematics, moment_arms, muscle_angle};
 use borelli_core::loads::{ExternalLoad, Wrench};
-use borelli_core::model::{CoordinateId, CoordinateKind, Data, JointId, Model, MuscleId};
+use borelli_core::model::{
+    Coordinate, CoordinateId, CoordinateKind, Data, JointId, Model, MuscleId,
+};
 use borelli_core::models::notesbook_arm::NotesbookSubject;
 use borelli_core::motion::{CoordinateRange, ProfileKind, TrajectorySpec};
 use borelli_core::notesbook::arm_statics;
@@ -26,7 +29,7 @@ use serde::{Serialize, Serializer};
 use super::coordinates::{resolve_trajectory, set_coordinates};
 use super::loads::{resolve_loads, LoadSummary, PointLoad};
 use super::muscle_method::MuscleMethod;
-use super::units::{to_user, unit, CoordinateValue, CoordinateValues, Named};
+use super::units::{fixed, to_user, unit, CoordinateValue, CoordinateValues, Named};
 use super::{Note, Progress, ToolError};
 
 /// The sign convention of joint reactions.
@@ -132,19 +135,6 @@ fn pose_words(values: &[CoordinateValue]) -> String {
         .join(", ")
 }
 
-/// `x` with `decimals` places, without `-0.0`.
-fn fixed(x: f64, decimals: usize) -> String {
-    let s = format!("{x:.decimals$}");
-    if s.trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        s.trim_start_matches('-').to_string()
-    } else {
-        s
-    }
-}
-
 /// A force and moment as serialized: `{"force_n": [..], "moment_nm": [..]}`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct WrenchValues {
@@ -248,6 +238,18 @@ pub struct CoordinateTorque {
     pub unit: &'static str,
     /// Whether the coordinate is locked (the joint holds it).
     pub locked: bool,
+}
+
+impl CoordinateTorque {
+    /// `torque` (N·m or N) at `coordinate`.
+    pub fn of(coordinate: &Coordinate, torque: f64) -> Self {
+        CoordinateTorque {
+            coordinate: coordinate.name.clone(),
+            torque,
+            unit: torque_unit(coordinate.kind),
+            locked: coordinate.locked,
+        }
+    }
 }
 
 /// Torques by coordinate name, serialized as `{"elbow_flexion": τ}`.
@@ -430,15 +432,7 @@ pub fn statics_in_pose(
                     let torques = l
                         .torques
                         .iter()
-                        .map(|(c, tau)| {
-                            let coord = model.coordinate(*c);
-                            CoordinateTorque {
-                                coordinate: coord.name.clone(),
-                                torque: *tau,
-                                unit: torque_unit(coord.kind),
-                                locked: coord.locked,
-                            }
-                        })
+                        .map(|(c, tau)| CoordinateTorque::of(model.coordinate(*c), *tau))
                         .collect();
                     (
                         model.joints()[l.joint.0].name.clone(),
@@ -906,9 +900,51 @@ impl MotionSeries {
     }
 }
 
+/// Series by name, `{"biceps": [..]}`: column `k` of `rows` (one row a sample) under `names[k]`.
+pub(super) fn named_columns(names: &[String], rows: &[Vec<f64>]) -> Named<Vec<f64>> {
+    Named(
+        names
+            .iter()
+            .enumerate()
+            .map(|(k, n)| (n.clone(), rows.iter().map(|r| r[k]).collect()))
+            .collect(),
+    )
+}
+
+/// A joint's reaction over a motion, ground axes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReactionSeries {
+    /// N, per sample.
+    pub force_n: Vec<[f64; 3]>,
+    /// N·m about the joint centre, per sample.
+    pub moment_nm: Vec<[f64; 3]>,
+}
+
+/// Every joint's reaction series by name, `{"elbow": {"force_n": [..], "moment_nm": [..]}}`,
+/// from `reactions` per sample, per joint.
+pub(super) fn reaction_series(
+    joints: &[String],
+    reactions: &[Vec<Wrench>],
+) -> Named<ReactionSeries> {
+    Named(
+        joints
+            .iter()
+            .enumerate()
+            .map(|(k, j)| {
+                (
+                    j.clone(),
+                    ReactionSeries {
+                        force_n: reactions.iter().map(|r| r[k].force.into()).collect(),
+                        moment_nm: reactions.iter().map(|r| r[k].moment.into()).collect(),
+                    },
+                )
+            })
+            .collect(),
+    )
+}
+
 impl Serialize for MotionSeries {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let column = |rows: &[Vec<f64>], k: usize| rows.iter().map(|r| r[k]).collect::<Vec<_>>();
         let mut map = s.serialize_map(None)?;
         map.serialize_entry("time_s", &self.time)?;
         let coordinates: Named<Vec<f64>> = Named(
@@ -927,47 +963,14 @@ impl Serialize for MotionSeries {
         );
         map.serialize_entry("coordinates", &coordinates)?;
         if let Some((names, t)) = &self.tensions {
-            let tensions: Named<Vec<f64>> = Named(
-                names
-                    .iter()
-                    .enumerate()
-                    .map(|(k, n)| (n.clone(), column(t, k)))
-                    .collect(),
-            );
-            map.serialize_entry("tensions_n", &tensions)?;
+            map.serialize_entry("tensions_n", &named_columns(names, t))?;
             map.serialize_entry("issues", &self.issues)?;
         }
         if let Some((coords, t)) = &self.torques {
-            let torques: Named<Vec<f64>> = Named(
-                coords
-                    .iter()
-                    .enumerate()
-                    .map(|(k, c)| (c.name.clone(), column(t, k)))
-                    .collect(),
-            );
-            map.serialize_entry("torques", &torques)?;
+            let names: Vec<String> = coords.iter().map(|c| c.name.clone()).collect();
+            map.serialize_entry("torques", &named_columns(&names, t))?;
         }
-        #[derive(Serialize)]
-        struct Reactions {
-            force_n: Vec<[f64; 3]>,
-            moment_nm: Vec<[f64; 3]>,
-        }
-        let reactions: Named<Reactions> = Named(
-            self.joints
-                .iter()
-                .enumerate()
-                .map(|(k, j)| {
-                    (
-                        j.clone(),
-                        Reactions {
-                            force_n: self.reactions.iter().map(|r| r[k].force.into()).collect(),
-                            moment_nm: self.reactions.iter().map(|r| r[k].moment.into()).collect(),
-                        },
-                    )
-                })
-                .collect(),
-        );
-        map.serialize_entry("reactions", &reactions)?;
+        map.serialize_entry("reactions", &reaction_series(&self.joints, &self.reactions))?;
         map.end()
     }
 }
@@ -1022,7 +1025,9 @@ pub fn statics_over_motion(
         Some(method) => {
             let mut counter = SampleProgress {
                 samples,
-                done: 0,
+                offset: 0,
+                total: samples,
+                inertial: None,
                 progress: &mut *progress,
             };
             let run = pseudostatics(
@@ -1141,30 +1146,43 @@ pub fn statics_over_motion(
 }
 
 /// Reports pseudostatics' progress: it solves the samples in order before locating events
-/// between them, so its first `samples` requests for loads are the samples. It adds no load.
-struct SampleProgress<'a> {
-    samples: usize,
-    done: usize,
-    progress: &'a mut dyn FnMut(Progress),
+/// between them, so its first `samples` requests for loads are the samples. With `inertial` it
+/// adds the motion's d'Alembert inertial loads (inverse dynamics, NotesBook §6.2), otherwise no
+/// load.
+pub(super) struct SampleProgress<'a> {
+    /// The samples pseudostatics solves first.
+    pub samples: usize,
+    /// Steps reported before the first sample.
+    pub offset: usize,
+    /// The steps of the whole run.
+    pub total: usize,
+    /// The inertial loads to add, for inverse dynamics.
+    pub inertial: Option<InertialLoads>,
+    /// Told after each sample.
+    pub progress: &'a mut dyn FnMut(Progress),
 }
 
 impl VaryingLoads for SampleProgress<'_> {
     fn needs_accelerations(&self) -> bool {
-        false
+        self.inertial.is_some_and(|i| i.needs_accelerations())
     }
 
     fn add_loads(
         &mut self,
-        _time: f64,
-        _model: &Model,
-        _data: &Data,
-        _loads: &mut Vec<ExternalLoad>,
+        time: f64,
+        model: &Model,
+        data: &Data,
+        loads: &mut Vec<ExternalLoad>,
     ) -> Result<(), StaticsError> {
-        if self.done < self.samples {
-            self.done += 1;
+        if let Some(inertial) = &mut self.inertial {
+            inertial.add_loads(time, model, data, loads)?;
+        }
+        if self.samples > 0 {
+            self.samples -= 1;
+            self.offset += 1;
             (self.progress)(Progress {
-                done: self.done,
-                total: self.samples,
+                done: self.offset,
+                total: self.total,
             });
         }
         Ok(())

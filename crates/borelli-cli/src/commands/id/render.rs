@@ -2,7 +2,6 @@
 
 use std::path::Path;
 
-use borelli_core::model::CoordinateKind;
 use borelli_io::tools::dynamics::{
     CentredWrench, MotionDynamics, StateDynamics, ID_REACTION_CONVENTION,
 };
@@ -10,6 +9,7 @@ use borelli_io::tools::units::{to_user, unit, Named};
 use borelli_io::WrittenFile;
 use serde::Serialize;
 
+use crate::commands::shared::{reaction_cells, reaction_headers, torque_header};
 use crate::output::{
     files_table, num, wrench_cells, wrench_headers, Cell, CsvTable, Render, Table,
 };
@@ -78,7 +78,7 @@ impl Render for StateOutput<'_> {
         for t in &r.torques.0 {
             torques.push(vec![
                 t.coordinate.clone(),
-                num(t.value, 3),
+                num(t.torque, 3),
                 t.unit.into(),
                 if t.locked {
                     "locked: held by the joint".into()
@@ -151,7 +151,7 @@ impl Render for StateOutput<'_> {
                 to_user(c.kind, c.speed).into(),
                 to_user(c.kind, c.acceleration).into(),
                 u.into(),
-                t.value.into(),
+                t.torque.into(),
                 t.unit.into(),
             ]);
         }
@@ -238,18 +238,6 @@ impl Render for MotionOutput<'_> {
 /// coordinate's torque, the tensions with a muscle method, every joint's reaction.
 pub fn motion_csv(r: &MotionDynamics) -> CsvTable {
     let s = &r.series;
-    let components: &[(usize, &str, &str)] = if r.planar {
-        &[(0, "fx", "n"), (1, "fy", "n"), (5, "mz", "nm")]
-    } else {
-        &[
-            (0, "fx", "n"),
-            (1, "fy", "n"),
-            (2, "fz", "n"),
-            (3, "mx", "nm"),
-            (4, "my", "nm"),
-            (5, "mz", "nm"),
-        ]
-    };
     // A quaternion's parts have no angle of their own: only their speeds and accelerations.
     let shown: Vec<usize> = (0..s.coordinates.len())
         .filter(|&k| s.states.first().is_none_or(|st| st[k][0].is_finite()))
@@ -262,22 +250,11 @@ pub fn motion_csv(r: &MotionDynamics) -> CsvTable {
         headers.push(format!("{}_speed_{u}_s", c.name));
         headers.push(format!("{}_acceleration_{u}_s2", c.name));
     }
-    for c in &s.coordinates {
-        let u = match c.kind {
-            CoordinateKind::Rotational => "nm",
-            CoordinateKind::Translational => "n",
-        };
-        headers.push(format!("{}_torque_{u}", c.name));
-    }
+    headers.extend(s.coordinates.iter().map(torque_header));
     if let Some((names, _)) = &s.tensions {
         headers.extend(names.iter().map(|m| format!("{m}_tension_n")));
     }
-    for j in &s.joints {
-        for (_, comp, u) in components {
-            headers.push(format!("{j}_reaction_{comp}_{u}"));
-        }
-        headers.push(format!("{j}_reaction_force_n"));
-    }
+    headers.extend(reaction_headers(&s.joints, r.planar));
     let mut csv = CsvTable::new(headers);
     for i in 0..s.time.len() {
         let mut row: Vec<Cell> = vec![s.time[i].into()];
@@ -293,11 +270,7 @@ pub fn motion_csv(r: &MotionDynamics) -> CsvTable {
         if let Some((_, t)) = &s.tensions {
             row.extend(t[i].iter().map(|v| Cell::Number(*v)));
         }
-        for w in &s.reactions[i] {
-            let c = w.components();
-            row.extend(components.iter().map(|(k, _, _)| Cell::Number(c[*k])));
-            row.push(w.force.norm().into());
-        }
+        row.extend(reaction_cells(&s.reactions[i], r.planar));
         csv.push(row);
     }
     csv

@@ -12,8 +12,9 @@ use borelli_io::{write_atomic, WrittenFile};
 use super::args::IdArgs;
 use super::render::{motion_csv, MotionOutput, StateOutput};
 use super::trial;
+use crate::commands::shared::{line_plot_svg, write_json_result};
 use crate::output::{note_replaced, notes, print, GlobalArgs, ProgressDisplay};
-use crate::plot::{self, LinePlot, Series};
+use crate::plot::Series;
 
 /// Where a motion's files go without --output.
 const DEFAULT_OUTPUT: &str = "borelli-output/id";
@@ -45,15 +46,7 @@ pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
         };
         let result = inverse_dynamics_state(&model, &state, &setup)?;
         notes(global, &result.notes);
-        let mut files = Vec::new();
-        if let Some(dir) = &args.output {
-            let mut bytes = serde_json::to_vec_pretty(&result)?;
-            bytes.push(b'\n');
-            let file = write_atomic(&dir.join("id.json"), &bytes, "the result as JSON")?;
-            global.note(format!("wrote {}", file.path.display()));
-            files.push(file);
-        }
-        note_replaced(&files, global);
+        let files = write_json_result(args.output.as_deref(), "id.json", &result, global)?;
         return print(&StateOutput::new(&result, files), global);
     };
     if args.state.is_given() {
@@ -95,13 +88,7 @@ fn write_motion(dir: &Path, r: &MotionDynamics) -> Result<Vec<WrittenFile>> {
         points: s.time.iter().copied().zip(values).collect(),
     };
     let svg = |title: String, y_label: &str, series: Vec<Series>| {
-        plot::render_svg(&LinePlot {
-            title,
-            x_label: "time (s)".into(),
-            y_label: y_label.into(),
-            series,
-            equal_aspect: false,
-        })
+        line_plot_svg(title, "time (s)".into(), y_label, series)
     };
     files.push(write_atomic(
         &dir.join("torques.svg"),

@@ -15,6 +15,7 @@ use borelli_io::tools::units::{to_user, CoordinateValues};
 use borelli_io::WrittenFile;
 use serde::Serialize;
 
+use crate::commands::shared::{reaction_cells, reaction_headers, torque_header};
 use crate::output::{
     files_table, num, wrench_cells, wrench_headers, Cell, CsvTable, Render, Table,
 };
@@ -458,18 +459,6 @@ impl Render for MotionOutput<'_> {
 pub fn motion_csv(r: &MotionStatics) -> CsvTable {
     let s = &r.series;
     let planar = r.header.planar;
-    let components: &[(usize, &str, &str)] = if planar {
-        &[(0, "fx", "n"), (1, "fy", "n"), (5, "mz", "nm")]
-    } else {
-        &[
-            (0, "fx", "n"),
-            (1, "fy", "n"),
-            (2, "fz", "n"),
-            (3, "mx", "nm"),
-            (4, "my", "nm"),
-            (5, "mz", "nm"),
-        ]
-    };
     let mut headers = vec!["time_s".to_string()];
     headers.extend(
         s.coordinates
@@ -480,20 +469,9 @@ pub fn motion_csv(r: &MotionStatics) -> CsvTable {
         headers.extend(names.iter().map(|m| format!("{m}_tension_n")));
     }
     if let Some((coords, _)) = &s.torques {
-        headers.extend(coords.iter().map(|c| {
-            let u = match c.kind {
-                CoordinateKind::Rotational => "nm",
-                CoordinateKind::Translational => "n",
-            };
-            format!("{}_torque_{u}", c.name)
-        }));
+        headers.extend(coords.iter().map(torque_header));
     }
-    for j in &s.joints {
-        for (_, comp, u) in components {
-            headers.push(format!("{j}_reaction_{comp}_{u}"));
-        }
-        headers.push(format!("{j}_reaction_force_n"));
-    }
+    headers.extend(reaction_headers(&s.joints, planar));
     if s.tensions.is_some() {
         headers.push("issues".into());
     }
@@ -512,11 +490,7 @@ pub fn motion_csv(r: &MotionStatics) -> CsvTable {
         if let Some((_, t)) = &s.torques {
             row.extend(t[i].iter().map(|v| Cell::Number(*v)));
         }
-        for w in &s.reactions[i] {
-            let c = w.components();
-            row.extend(components.iter().map(|(k, _, _)| Cell::Number(c[*k])));
-            row.push(w.force.norm().into());
-        }
+        row.extend(reaction_cells(&s.reactions[i], planar));
         if s.tensions.is_some() {
             row.push(s.issues[i].join("; ").into());
         }

@@ -12,10 +12,11 @@ use borelli_io::{write_atomic, WrittenFile};
 
 use super::args::StaticsArgs;
 use super::render::{motion_csv, MotionOutput, PoseOutput};
+use crate::commands::shared::{line_plot_svg, write_json_result};
 use crate::flags::MethodArg;
 use crate::model_arg::Subject;
 use crate::output::{note_replaced, notes, print, GlobalArgs, ProgressDisplay};
-use crate::plot::{self, LinePlot, Series};
+use crate::plot::Series;
 
 /// Where a motion's files go without --output.
 const DEFAULT_OUTPUT: &str = "borelli-output/statics";
@@ -65,15 +66,7 @@ pub fn run(args: &StaticsArgs, global: &GlobalArgs) -> Result<()> {
         }
         let result = statics_in_pose(&model, &args.pose.values(&model), &setup)?;
         notes(global, result.warnings());
-        let mut files = Vec::new();
-        if let Some(dir) = &args.output {
-            let mut bytes = serde_json::to_vec_pretty(&result)?;
-            bytes.push(b'\n');
-            let file = write_atomic(&dir.join("statics.json"), &bytes, "the result as JSON")?;
-            global.note(format!("wrote {}", file.path.display()));
-            files.push(file);
-        }
-        note_replaced(&files, global);
+        let files = write_json_result(args.output.as_deref(), "statics.json", &result, global)?;
         return print(&PoseOutput::new(&result, files), global);
     };
     if !args.pose.set.is_empty() {
@@ -160,18 +153,9 @@ fn write_motion(dir: &Path, r: &MotionStatics) -> Result<Vec<WrittenFile>> {
             })
             .collect()
     };
-    let svg = |title: String, x_label: String, y_label: &str, series: Vec<Series>| {
-        plot::render_svg(&LinePlot {
-            title,
-            x_label,
-            y_label: y_label.into(),
-            series,
-            equal_aspect: false,
-        })
-    };
     files.push(write_atomic(
         &dir.join(format!("{kind}.svg")),
-        svg(
+        line_plot_svg(
             format!("{noun} — {title}"),
             "time (s)".into(),
             y_label,
@@ -182,7 +166,7 @@ fn write_motion(dir: &Path, r: &MotionStatics) -> Result<Vec<WrittenFile>> {
     )?);
     files.push(write_atomic(
         &dir.join(format!("{kind}_vs_angle.svg")),
-        svg(
+        line_plot_svg(
             format!("{noun} — {title}"),
             format!("{} ({})", r.moving.name, r.moving.unit()),
             y_label,
@@ -221,7 +205,7 @@ fn write_motion(dir: &Path, r: &MotionStatics) -> Result<Vec<WrittenFile>> {
     }
     files.push(write_atomic(
         &dir.join("reactions.svg"),
-        svg(
+        line_plot_svg(
             format!("Joint reaction forces — {title}"),
             "time (s)".into(),
             "force, ground axes (N)",
