@@ -48,6 +48,33 @@ pub fn line_plot_svg(
     })
 }
 
+/// The reaction forces of `joints` (index, name) against `time`: Fx, Fy (and Fz unless planar)
+/// and |F|, N, ground axes, from `reactions` per sample, per joint.
+pub fn reaction_force_series<'a>(
+    time: &[f64],
+    reactions: &[Vec<Wrench>],
+    joints: impl IntoIterator<Item = (usize, &'a String)>,
+    planar: bool,
+) -> Vec<Series> {
+    let components = if planar { 2 } else { 3 };
+    let over_time = |label: String, force: &dyn Fn(&[Wrench]) -> f64| Series {
+        label,
+        points: time
+            .iter()
+            .zip(reactions)
+            .map(|(t, w)| (*t, force(w)))
+            .collect(),
+    };
+    let mut series = Vec::new();
+    for (j, name) in joints {
+        for (c, label) in ["Fx", "Fy", "Fz"].iter().enumerate().take(components) {
+            series.push(over_time(format!("{name} {label}"), &|w| w[j].force[c]));
+        }
+        series.push(over_time(format!("{name} |F|"), &|w| w[j].force.norm()));
+    }
+    series
+}
+
 /// A reaction's CSV components: index into [`Wrench::components`], name, unit (a planar model's
 /// Fx, Fy and Mz only).
 fn reaction_components(planar: bool) -> &'static [(usize, &'static str, &'static str)] {

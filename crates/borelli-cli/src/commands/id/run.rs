@@ -12,7 +12,7 @@ use borelli_io::{write_atomic, WrittenFile};
 use super::args::IdArgs;
 use super::render::{motion_csv, MotionOutput, StateOutput};
 use super::trial;
-use crate::commands::shared::{line_plot_svg, write_json_result};
+use crate::commands::shared::{line_plot_svg, reaction_force_series, write_json_result};
 use crate::output::{note_replaced, notes, print, GlobalArgs, ProgressDisplay};
 use crate::plot::Series;
 
@@ -125,21 +125,12 @@ fn write_motion(dir: &Path, r: &MotionDynamics) -> Result<Vec<WrittenFile>> {
         )?);
     }
     // Reactions of the joints that move (a locked joint's is the same story told again).
-    let components = if r.planar { 2 } else { 3 };
-    let mut reactions = Vec::new();
-    for &j in &r.moving_joints {
-        let name = &s.joints[j];
-        for (c, label) in ["Fx", "Fy", "Fz"].iter().enumerate().take(components) {
-            reactions.push(over_time(
-                format!("{name} {label}"),
-                s.reactions.iter().map(|w| w[j].force[c]).collect(),
-            ));
-        }
-        reactions.push(over_time(
-            format!("{name} |F|"),
-            s.reactions.iter().map(|w| w[j].force.norm()).collect(),
-        ));
-    }
+    let reactions = reaction_force_series(
+        &s.time,
+        &s.reactions,
+        r.moving_joints.iter().map(|&j| (j, &s.joints[j])),
+        r.planar,
+    );
     files.push(write_atomic(
         &dir.join("reactions.svg"),
         svg(

@@ -12,7 +12,7 @@ use borelli_io::{write_atomic, WrittenFile};
 
 use super::args::StaticsArgs;
 use super::render::{motion_csv, MotionOutput, PoseOutput};
-use crate::commands::shared::{line_plot_svg, write_json_result};
+use crate::commands::shared::{line_plot_svg, reaction_force_series, write_json_result};
 use crate::flags::MethodArg;
 use crate::model_arg::Subject;
 use crate::output::{note_replaced, notes, print, GlobalArgs, ProgressDisplay};
@@ -175,34 +175,12 @@ fn write_motion(dir: &Path, r: &MotionStatics) -> Result<Vec<WrittenFile>> {
         .as_bytes(),
         format!("{} vs {}", noun.to_lowercase(), r.moving.name),
     )?);
-    let components: &[(usize, &str)] = if r.header.planar {
-        &[(0, "Fx"), (1, "Fy")]
-    } else {
-        &[(0, "Fx"), (1, "Fy"), (2, "Fz")]
-    };
-    let mut reactions = Vec::new();
-    for (k, name) in s.joints.iter().enumerate() {
-        for (c, label) in components {
-            reactions.push(Series {
-                label: format!("{name} {label}"),
-                points: s
-                    .time
-                    .iter()
-                    .zip(&s.reactions)
-                    .map(|(t, w)| (*t, w[k].force[*c]))
-                    .collect(),
-            });
-        }
-        reactions.push(Series {
-            label: format!("{name} |F|"),
-            points: s
-                .time
-                .iter()
-                .zip(&s.reactions)
-                .map(|(t, w)| (*t, w[k].force.norm()))
-                .collect(),
-        });
-    }
+    let reactions = reaction_force_series(
+        &s.time,
+        &s.reactions,
+        s.joints.iter().enumerate(),
+        r.header.planar,
+    );
     files.push(write_atomic(
         &dir.join("reactions.svg"),
         line_plot_svg(
