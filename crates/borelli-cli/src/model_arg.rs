@@ -3,7 +3,7 @@
 
 use anyhow::Result;
 use borelli_core::anatomy::Sex;
-use borelli_core::model::{Model, PointId};
+use borelli_core::model::Model;
 use borelli_core::models::registry::{BuiltInError, BuiltInSubject, BUILT_IN_MODELS};
 use borelli_io::opensim::OsimParts;
 use borelli_io::{load_model, LoadError, LoadedModel, ModelOption, ModelOptions};
@@ -132,14 +132,6 @@ pub fn built_in_list() -> String {
     }
     s.push_str("\nor give the path of a model file (.toml), of a URDF file (.urdf, with --freeflyer for a floating base) or of an OpenSim model (.osim)");
     s
-}
-
-/// The point that stands for the end of the chain: `--point` if given, else `hand_tip`, `tip`, or the
-/// last landmark of the model.
-pub fn end_point(model: &Model, requested: Option<&str>) -> Result<Option<PointId>> {
-    Ok(borelli_io::tools::forward_kinematics::end_point(
-        model, requested,
-    )?)
 }
 
 /// `a, b, c`, or `(none)`.

@@ -131,10 +131,10 @@ fn a_triceps_excitation_extends_the_elbow_with_a_compliant_tendon() {
     assert!(fibre[0] > fibre[40], "{} → {}", fibre[0], fibre[40]);
     let triceps = &v["settings"]["muscles"]["triceps"];
     assert_eq!(triceps["curves"], "DeGroote2016");
-    assert_eq!(triceps["curves_from"], "--curves");
+    assert_eq!(triceps["curves_from"], "override");
     assert_eq!(
         (&triceps["tendon"], &triceps["tendon_from"]),
-        (&json!("compliant"), &json!("--tendon"))
+        (&json!("compliant"), &json!("override"))
     );
 }
 

@@ -1,21 +1,14 @@
 //! Results on stdout in the format the user picks ([`render`]: every result a typed value with a
 //! renderer), the options every command takes, notes and progress on stderr.
-//!
-//! Commands not yet moved to a typed result build a [`Report`]: a JSON value holding everything,
-//! and the same results as titled tables for `table` and `csv`.
 
 mod render;
 
 pub use render::{files_table, note_replaced, print, print_text, Cell, CsvTable, Render};
 
-use std::fs;
 use std::io::{self, IsTerminal, Write};
-use std::path::Path;
 
-use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
-use serde_json::Value;
 
 /// Options every command takes.
 #[derive(Debug, Clone, Args)]
@@ -80,63 +73,6 @@ impl Table {
 
     pub fn push(&mut self, row: Vec<String>) {
         self.rows.push(row);
-    }
-}
-
-/// The results of one command in every format.
-#[derive(Debug, Clone)]
-pub struct Report {
-    pub json: Value,
-    pub tables: Vec<Table>,
-}
-
-impl Report {
-    /// Writes the report on stdout in `format`.
-    pub fn print(&self, format: Format) -> Result<()> {
-        let stdout = io::stdout();
-        let mut out = stdout.lock();
-        self.write(format, &mut out)
-            .and_then(|()| out.flush())
-            .or_else(|e| {
-                // A closed pipe (`borelli … | head`) is not an error of ours.
-                if e.kind() == io::ErrorKind::BrokenPipe {
-                    Ok(())
-                } else {
-                    Err(e)
-                }
-            })
-            .context("cannot write to stdout")
-    }
-
-    fn write(&self, format: Format, out: &mut impl Write) -> io::Result<()> {
-        match format {
-            Format::Json => {
-                serde_json::to_writer_pretty(&mut *out, &self.json)?;
-                writeln!(out)
-            }
-            Format::Table => {
-                for (i, table) in self.tables.iter().enumerate() {
-                    if i > 0 {
-                        writeln!(out)?;
-                    }
-                    table.write_aligned(out)?;
-                }
-                Ok(())
-            }
-            Format::Csv => {
-                let titled = self.tables.len() > 1;
-                for (i, table) in self.tables.iter().enumerate() {
-                    if i > 0 {
-                        writeln!(out)?;
-                    }
-                    if titled && !table.title.is_empty() {
-                        writeln!(out, "# {}", table.title)?;
-                    }
-                    out.write_all(&csv_bytes(&table.headers, &table.rows)?)?;
-                }
-                Ok(())
-            }
-        }
     }
 }
 
@@ -205,20 +141,6 @@ fn write_aligned(table: &Table, out: &mut impl Write) -> io::Result<()> {
     Ok(())
 }
 
-/// CSV text of a header row and rows.
-pub fn csv_bytes(headers: &[String], rows: &[Vec<String>]) -> io::Result<Vec<u8>> {
-    let mut w = csv::WriterBuilder::new()
-        .flexible(true)
-        .from_writer(Vec::new());
-    if !headers.is_empty() {
-        w.write_record(headers)?;
-    }
-    for row in rows {
-        w.write_record(row)?;
-    }
-    w.into_inner().map_err(|e| e.into_error())
-}
-
 /// A number for a table cell with `decimals` places; `-` for NaN, `inf` for infinity.
 pub fn num(x: f64, decimals: usize) -> String {
     if x.is_nan() {
@@ -239,7 +161,6 @@ pub fn num(x: f64, decimals: usize) -> String {
     }
 }
 
-/// A finite number for JSON, `null` for NaN and infinity (which JSON cannot hold).
 /// The smallest and largest finite values of a series and the index of the largest (NaN, NaN, 0
 /// for a series with no finite value).
 pub fn range_and_peak(values: &[f64]) -> (f64, f64, usize) {
@@ -254,42 +175,6 @@ pub fn range_and_peak(values: &[f64]) -> (f64, f64, usize) {
         }
     }
     out
-}
-
-pub fn json_num(x: f64) -> Value {
-    serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)
-}
-
-/// Writes `bytes` to `path` through a temporary file in the same directory and a rename, so that
-/// `path` is either the complete new file or untouched, whatever happens to the process and
-/// whoever reads it meanwhile. The file is not synced to disk (as OpenSim's tools do not sync
-/// theirs): an `fsync` costs 7–12 ms per file on a virtual disk, more than solving a whole
-/// inverse-kinematics trial, and only an operating-system crash right after the rename could
-/// lose a result that a rerun recomputes.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty());
-    let name = path
-        .file_name()
-        .with_context(|| format!("{} is not a file path", path.display()))?;
-    let tmp_name = format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id());
-    let tmp = match dir {
-        Some(d) => d.join(tmp_name),
-        None => tmp_name.into(),
-    };
-    let write = || -> io::Result<()> {
-        let mut f = fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        fs::rename(&tmp, path)
-    };
-    write().map_err(|e| {
-        let _ = fs::remove_file(&tmp);
-        anyhow::Error::new(e).context(format!("cannot write {}", path.display()))
-    })
-}
-
-/// A 3-vector as a JSON array.
-pub fn json_vec3(v: &nalgebra::Vector3<f64>) -> Value {
-    serde_json::json!([json_num(v.x), json_num(v.y), json_num(v.z)])
 }
 
 /// Column headers of a wrench: in-plane components for planar models, all six otherwise.

@@ -24,7 +24,7 @@ pub use matrix_form::{matrix_form, MatrixForm};
 pub use muscle_forces::{dynamic_muscle_forces, dynamic_muscle_forces_over_motion};
 pub use rnea::{joint_wrench, rnea};
 pub use simulate::{
-    momentum, simulate, Drive, DriveFunction, EnergyDrift, ForwardDynamics, Inputs, LimitSprings,
-    Momentum, MuscleDrive, Simulation, SimulationError, SimulationSettings, MINIMUM_ACTIVATION,
-    WORK_STATES,
+    momentum, simulate, simulate_with_progress, Drive, DriveFunction, EnergyDrift, ForwardDynamics,
+    Inputs, LimitSprings, Momentum, MuscleDrive, Simulation, SimulationError, SimulationSettings,
+    MINIMUM_ACTIVATION, WORK_STATES,
 };

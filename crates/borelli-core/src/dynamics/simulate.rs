@@ -896,6 +896,19 @@ pub fn simulate(
     inputs: Inputs<'_>,
     settings: &SimulationSettings,
 ) -> Result<Simulation, SimulationError> {
+    simulate_with_progress(model, q0, v0, inputs, settings, &mut |_, _| {})
+}
+
+/// [`simulate`], calling `progress(samples_done, samples_in_all)` after each output sample is
+/// recorded (the first call at 1, the last at the count of samples; no allocation).
+pub fn simulate_with_progress(
+    model: &Model,
+    q0: &[f64],
+    v0: &[f64],
+    inputs: Inputs<'_>,
+    settings: &SimulationSettings,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Simulation, SimulationError> {
     check_vector("initial configuration", q0, model.nq())?;
     check_vector("initial velocities", v0, model.nv())?;
     let positive = |x: f64| x.is_finite() && x > 0.0;
@@ -990,6 +1003,7 @@ pub fn simulate(
         out.limit_work.push(aux[ns + 1]);
         out.muscle_work.push(aux[ns + 2]);
         out.momentum.push(body_momentum);
+        progress(i + 1, intervals + 1);
         if i == intervals {
             break;
         }

@@ -14,7 +14,6 @@ use borelli_io::{write_atomic, WrittenFile};
 
 use super::args::AnalyzeArgs;
 use super::render::{plots, AnalyzeOutput};
-use crate::coordinates;
 use crate::output::{note_replaced, notes, print, Format, GlobalArgs, ProgressDisplay, Render};
 use crate::plot::render_svg;
 
@@ -60,7 +59,10 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
         Some(spec) => spec.clone(),
         None => full_range_sweep(&model)?,
     };
-    let (trajectory, moving) = coordinates::resolve_trajectory(&model, &spec, global)?;
+    let (trajectory, moving, trajectory_notes) =
+        borelli_io::tools::coordinates::resolve_trajectory(&model, &spec)
+            .with_context(|| format!("--trajectory {spec}"))?;
+    crate::output::notes(global, &trajectory_notes);
     let samples = trajectory.sample(args.trajectory.samples_or_default())?;
     let motion = AnalysedMotion::from_samples(samples, moving, spec.to_string());
     let results = {
