@@ -161,22 +161,6 @@ pub fn num(x: f64, decimals: usize) -> String {
     }
 }
 
-/// The smallest and largest finite values of a series and the index of the largest (NaN, NaN, 0
-/// for a series with no finite value).
-pub fn range_and_peak(values: &[f64]) -> (f64, f64, usize) {
-    let mut out = (f64::NAN, f64::NAN, 0);
-    for (i, &v) in values.iter().enumerate().filter(|(_, v)| v.is_finite()) {
-        if out.0.is_nan() || v < out.0 {
-            out.0 = v;
-        }
-        if out.1.is_nan() || v > out.1 {
-            out.1 = v;
-            out.2 = i;
-        }
-    }
-    out
-}
-
 /// Column headers of a wrench: in-plane components for planar models, all six otherwise.
 pub fn wrench_headers(planar: bool) -> Vec<String> {
     let h: &[&str] = if planar {

@@ -3,12 +3,13 @@
 use std::path::{Path, PathBuf};
 
 use borelli_io::tools::muscle_analysis::{curve_set_key, MuscleSeries};
+use borelli_io::tools::statics::range_and_peak;
 use borelli_io::tools::units::{to_user, unit};
 use borelli_io::tools::MuscleAnalysisResults;
 use borelli_io::WrittenFile;
 use serde::Serialize;
 
-use crate::output::{files_table, num, range_and_peak, Cell, CsvTable, Render, Table};
+use crate::output::{files_table, num, Cell, CsvTable, Render, Table};
 use crate::plot::{LinePlot, Series};
 
 /// An analysis, with the files it wrote.
