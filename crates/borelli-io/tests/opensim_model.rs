@@ -31,9 +31,9 @@ fn fixture(relative: &str) -> Option<PathBuf> {
 const ARM26_CURVES: Thelen2003Curves = Thelen2003Curves {
     active_shape: 0.5,
     passive_shape: 4.0,
-    passive_strain_at_one_norm_force: 0.59999999999999998,
-    tendon_strain_at_one_norm_force: 0.033000000000000002,
-    force_velocity_curvature: 0.29999999999999999,
+    passive_strain_at_one_norm_force: 0.6,
+    tendon_strain_at_one_norm_force: 0.033,
+    force_velocity_curvature: 0.3,
     lengthening_plateau: 1.8,
 };
 
@@ -98,15 +98,15 @@ fn arm26_has_three_bodies_two_coordinates_and_six_thelen_muscles_with_the_files_
         tri,
         MusclePhysiology {
             parameters: MuscleTendonParameters {
-                max_isometric_force: 798.51999999999998,
-                optimal_fibre_length: 0.13400000000000001,
-                tendon_slack_length: 0.14299999999999999,
+                max_isometric_force: 798.52,
+                optimal_fibre_length: 0.134,
+                tendon_slack_length: 0.143,
                 pennation_at_optimum: 0.20943951,
                 max_contraction_velocity: 10.0,
             },
             curves: Some(CurveSet::Thelen2003(ARM26_CURVES)),
             tendon: TendonModel::Compliant,
-            activation: Some(ActivationDynamics::thelen_2003(0.01, 0.040000000000000001).unwrap()),
+            activation: Some(ActivationDynamics::thelen_2003(0.01, 0.04).unwrap()),
         }
     );
     let bic = physiology(model, "BIClong").parameters;
@@ -116,7 +116,7 @@ fn arm26_has_three_bodies_two_coordinates_and_six_thelen_muscles_with_the_files_
             bic.optimal_fibre_length,
             bic.tendon_slack_length
         ),
-        (624.29999999999995, 0.1157, 0.27229999999999999)
+        (624.3, 0.1157, 0.2723)
     );
     assert_eq!(bic.pennation_at_optimum, 0.0);
     let tri_model = &model.muscles()[model.muscle_id("TRIlong").unwrap().0];
@@ -223,9 +223,9 @@ fn gait2354_has_23_coordinates_54_muscles_39_markers_and_weighs_72_6_kg() {
         med_gas.parameters,
         MuscleTendonParameters {
             max_isometric_force: 2500.0,
-            optimal_fibre_length: 0.090128703356219003,
-            tendon_slack_length: 0.36051481342487601,
-            pennation_at_optimum: 0.29670596999999999,
+            optimal_fibre_length: 0.090128703356219,
+            tendon_slack_length: 0.360514813424876,
+            pennation_at_optimum: 0.29670597,
             max_contraction_velocity: 10.0,
         }
     );
@@ -237,7 +237,7 @@ fn gait2354_has_23_coordinates_54_muscles_39_markers_and_weighs_72_6_kg() {
             soleus.parameters.tendon_slack_length,
             soleus.parameters.pennation_at_optimum,
         ),
-        (4000.0, 0.05028880287293, 0.25144401436465003, 0.43633231)
+        (4000.0, 0.05028880287293, 0.25144401436465, 0.43633231)
     );
     for p in [med_gas, soleus] {
         assert_eq!(p.curves, Some(CurveSet::Thelen2003(ARM26_CURVES)));

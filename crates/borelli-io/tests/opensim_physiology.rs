@@ -35,14 +35,14 @@ fn a_millard_muscle_has_its_parameters_tendon_and_activation_but_no_curves() {
         MusclePhysiology {
             parameters: MuscleTendonParameters {
                 max_isometric_force: 1000.0,
-                optimal_fibre_length: 0.10000000000000001,
-                tendon_slack_length: 0.20000000000000001,
+                optimal_fibre_length: 0.1,
+                tendon_slack_length: 0.2,
                 pennation_at_optimum: 0.0,
                 max_contraction_velocity: 10.0,
             },
             curves: None,
             tendon: TendonModel::Compliant,
-            activation: Some(ActivationDynamics::thelen_2003(0.01, 0.040000000000000001).unwrap()),
+            activation: Some(ActivationDynamics::thelen_2003(0.01, 0.04).unwrap()),
         }
     );
     assert_eq!(right.activation.unwrap().law(), ActivationLaw::Thelen2003);
