@@ -9,12 +9,12 @@ use std::fmt::Write as _;
 use borelli_core::spatial::Vec3;
 
 /// The stick figure an animation draws (the library's, under the name the commands use).
-pub use borelli_io::tools::stick_figure::StickFigure as Skeleton;
+use borelli_io::tools::stick_figure::StickFigure;
 
 /// An animation: a skeleton and the anchor positions at each time.
 pub struct Animation<'a> {
     pub title: String,
-    pub skeleton: &'a Skeleton,
+    pub skeleton: &'a StickFigure,
     /// Times, s, increasing.
     pub time: Vec<f64>,
     /// Anchor positions per frame (same length as `time`).
