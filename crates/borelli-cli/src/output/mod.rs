@@ -148,16 +148,7 @@ pub fn num(x: f64, decimals: usize) -> String {
     } else if x.is_infinite() {
         if x > 0.0 { "inf" } else { "-inf" }.into()
     } else {
-        let s = format!("{x:.decimals$}");
-        // No "-0.000": a value that rounds to zero is zero.
-        if s.trim_start_matches('-')
-            .chars()
-            .all(|c| c == '0' || c == '.')
-        {
-            s.trim_start_matches('-').to_string()
-        } else {
-            s
-        }
+        borelli_io::tools::units::fixed(x, decimals)
     }
 }
 

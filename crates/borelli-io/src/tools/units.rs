@@ -139,8 +139,8 @@ impl CoordinateValues {
     }
 }
 
-/// `x` with `decimals` places, without `-0.0`.
-pub(super) fn fixed(x: f64, decimals: usize) -> String {
+/// `x` with `decimals` places, without `-0.0`: a value that rounds to zero is zero.
+pub fn fixed(x: f64, decimals: usize) -> String {
     let s = format!("{x:.decimals$}");
     if s.trim_start_matches('-')
         .chars()
