@@ -836,7 +836,16 @@ mod tests {
                 (0, 0.0f64),
                 |(k, b), (i, r)| if r.abs() > b { (i, r.abs()) } else { (k, b) },
             );
-        assert!((m.coordinate.values[k].to_degrees() - 100.5).abs() < 1.0);
+        // A straight muscle from the shoulder (a = L₁ from the elbow) to r_B = b on the forearm
+        // has the moment arm r = a b sin γ / √(a² + b² − 2ab cos γ) at the elbow's inner angle
+        // γ = 180° − flexion, largest (r = b) where cos γ = b/a.
+        let p = borelli_core::models::notesbook_arm::arm_parameters(
+            borelli_core::models::notesbook_arm::NotesbookSubject::AdultMale,
+        );
+        let (a, b) = (p.length[0], p.biceps_insertion);
+        let peak_deg = 180.0 - (b / a).acos().to_degrees();
+        assert!((m.coordinate.values[k].to_degrees() - peak_deg).abs() < 1.0);
+        assert!((m.moment_arm[k].abs() - b).abs() < 1e-4 * b);
         for run in &m.runs {
             for i in 0..m.moment_arm.len() {
                 assert!((run.moment[i] - m.moment_arm[i] * run.tendon_force[i]).abs() < 1e-9);
