@@ -151,12 +151,19 @@ mod tests {
             None,
         )
         .unwrap();
+        // NotesBook §5.1–5.2: the forearm (m₂, centre c₂ from the elbow) and the hand (m₃, c₃ from
+        // the wrist, L₂ beyond the elbow) stand vertical above the elbow, L₁ ahead of the shoulder.
+        let p = borelli_core::models::notesbook_arm::arm_parameters(NotesbookSubject::AdultMale);
+        let (m2, m3) = (p.mass[1], p.mass[2]);
+        let expected_y =
+            (m2 * p.centre_of_mass[1] + m3 * (p.length[1] + p.centre_of_mass[2])) / (m2 + m3);
         assert!((cg.mass_kg - 2.285).abs() < 1e-9);
+        assert!((cg.mass_kg - (m2 + m3)).abs() < 1e-12);
         let [f, h] = [&cg.segments[0], &cg.segments[1]];
         let y = (f.mass_kg * f.cg_m[1] + h.mass_kg * h.cg_m[1]) / cg.mass_kg;
         assert!((cg.centre_of_gravity_m[1] - y).abs() < 1e-12);
-        assert!((cg.centre_of_gravity_m[0] - 0.315).abs() < 1e-9);
-        assert!((cg.centre_of_gravity_m[1] - 0.1779045952).abs() < 1e-9);
+        assert!((cg.centre_of_gravity_m[0] - p.length[0]).abs() < 1e-9);
+        assert!((cg.centre_of_gravity_m[1] - expected_y).abs() < 1e-9);
         let e = centre_of_gravity(&arm, &[], &["shin".into()], None).unwrap_err();
         assert!(e.to_string().contains("'shin'"), "{e}");
     }

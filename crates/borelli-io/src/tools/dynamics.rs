@@ -687,7 +687,8 @@ mod tests {
         assert!(json.get("joint_wrenches").is_some());
     }
 
-    /// At rest inverse dynamics gives the statics joint torque: 11.004 N·m at the elbow at 30°.
+    /// At rest inverse dynamics gives the statics joint torque at the elbow at 30° (Newton–Euler
+    /// with no motion is static equilibrium).
     #[test]
     fn at_rest_the_elbow_torque_is_the_statics_torque() {
         let model = notesbook_elbow(NotesbookSubject::AdultMale);
@@ -702,7 +703,27 @@ mod tests {
             .iter()
             .find(|t| t.coordinate == "elbow_flexion")
             .unwrap();
-        assert!((elbow.torque - 11.0037).abs() < 1e-3, "{}", elbow.torque);
+        let statics = crate::tools::statics::statics_in_pose(
+            &model,
+            &state.values,
+            &crate::tools::statics::StaticsSetup {
+                loads: setup(MuscleMethod::Torques).loads,
+                gravity: true,
+                method: MuscleMethod::Torques,
+                contraction: ContractionType::Isometric,
+            },
+        )
+        .unwrap();
+        let crate::tools::statics::PoseStatics::Torques(t) = statics else {
+            panic!("no method gives torques");
+        };
+        let held = t.joints.get("elbow").unwrap().torques.0[0].torque;
+        assert!(held > 1.0, "{held}");
+        assert!(
+            (elbow.torque - held).abs() < 1e-9 * held,
+            "{} vs {held}",
+            elbow.torque
+        );
         assert!(r.muscles.is_none() && r.reactions.is_some());
     }
 

@@ -1495,8 +1495,9 @@ mod tests {
         assert_eq!(json["method"]["muscle"], "biceps");
     }
 
-    /// Without muscles the elbow torque at 30° holds the forearm's and the load's weights up: a
-    /// flexing 11.004 N·m, what the biceps' 445.3 N supplies about the elbow.
+    /// Without muscles the elbow torque at 30° holds the forearm's and the load's weights up: the
+    /// flexing torque the biceps alone supplies, its tension (NotesBook §5.2: 445.3 N) times its
+    /// moment arm about the elbow.
     #[test]
     fn joint_torques_at_rest_oppose_the_weights() {
         let model = notesbook_elbow(NotesbookSubject::AdultMale);
@@ -1507,12 +1508,42 @@ mod tests {
         };
         let elbow = &t.joints.get("elbow").unwrap().torques.0[0];
         assert_eq!(elbow.coordinate, "elbow_flexion");
-        assert!((elbow.torque - 11.0037).abs() < 1e-3, "{}", elbow.torque);
         assert_eq!(elbow.unit, "N·m");
+
+        let single = elbow_setup(MuscleMethod::Single {
+            muscle: "biceps".into(),
+        });
+        let PoseStatics::Tensions(m) = statics_in_pose(&model, &pose, &single).unwrap() else {
+            panic!("a muscle method gives tensions");
+        };
+        let tension = m.muscles.get("biceps").unwrap().tension_n;
+        let mut data = Data::new(&model);
+        let mut q = model.default_configuration();
+        set_coordinates(&model, &mut q, &pose).unwrap();
+        forward_kinematics(&model, &mut data, &q).unwrap();
+        let mut arms = vec![0.0; model.nv()];
+        moment_arms(
+            &model,
+            &mut data,
+            model.muscle_id("biceps").unwrap(),
+            &mut arms,
+        )
+        .unwrap();
+        let k = model.coordinate_id("elbow_flexion").unwrap();
+        let arm = arms[model.coordinates()[k.0].v_index];
+        assert!(tension > 400.0 && arm > 0.0);
+        assert!(
+            (elbow.torque - tension * arm).abs() < 1e-9 * elbow.torque.abs(),
+            "{} vs {}",
+            elbow.torque,
+            tension * arm
+        );
     }
 
-    /// NotesBook §5.2's study: pre-tension 80 N, the roles switching at 80.7° (t = 5.12 s), the
-    /// biceps above its 1059.9 N isometric capacity until t = 1.70 s, its peak 1533.0 N at 10°.
+    /// NotesBook §5.2's study (pre-tension 80 N over the cycloidal 10°–145° motion). The book plots
+    /// it without printing these numbers: the roles switching at 80.7° (t = 5.12 s), the biceps
+    /// above its 1059.9 N isometric capacity until t = 1.70 s and its 1533.0 N peak at 10° are
+    /// Borelli's own results, kept here so that a change to them is seen.
     #[test]
     fn the_notesbook_elbow_study_switches_roles_at_80_7_degrees() {
         let study = StaticsStudy::NotesbookElbow.defaults(NotesbookSubject::AdultMale);
