@@ -40,6 +40,8 @@ struct NodeData<'a> {
     parent: Option<u32>,
     /// One past the last descendant: nodes are stored in document order.
     end: u32,
+    /// Byte offset one past the node's last character (the `>` of an element's end tag).
+    end_offset: usize,
     kind: Kind<'a>,
 }
 
@@ -111,6 +113,12 @@ impl<'d, 'a> Node<'d, 'a> {
     /// Byte offset at which the node begins.
     pub fn offset(&self) -> usize {
         self.data().offset
+    }
+
+    /// The bytes the node spans in the text: an element from its `<` to the `>` of its end tag
+    /// (or of its empty-element tag), a text from its first to its last character.
+    pub fn span(&self) -> Range<usize> {
+        self.data().offset..self.data().end_offset
     }
 
     /// Whether the node is an element (not text).
@@ -352,6 +360,7 @@ impl<'a> Builder<'a> {
         let index = self.push(offset, Kind::Element { name, attributes });
         if empty {
             self.document.nodes[index as usize].end = index + 1;
+            self.document.nodes[index as usize].end_offset = self.position();
             self.root_closed |= self.open.is_empty();
         } else {
             self.open.push(index);
@@ -368,6 +377,7 @@ impl<'a> Builder<'a> {
             ));
         };
         let end = self.document.nodes.len() as u32;
+        let end_offset = self.position();
         let node = &mut self.document.nodes[index as usize];
         match node.kind {
             Kind::Element { name: open, .. } if open == name => {}
@@ -380,6 +390,7 @@ impl<'a> Builder<'a> {
             Kind::Text(_) => {}
         }
         node.end = end;
+        node.end_offset = end_offset;
         self.root_closed |= self.open.is_empty();
         Ok(())
     }
@@ -400,12 +411,17 @@ impl<'a> Builder<'a> {
         };
         let last = self.document.nodes.len() - 1;
         let follows_text = self.document.nodes[last].parent == Some(parent);
+        let end_offset = self.position();
         match &mut self.document.nodes[last].kind {
-            Kind::Text(previous) if follows_text => previous.to_mut().push_str(&text),
+            Kind::Text(previous) if follows_text => {
+                previous.to_mut().push_str(&text);
+                self.document.nodes[last].end_offset = end_offset;
+            }
             _ if blank => {}
             _ => {
                 let index = self.push(offset, Kind::Text(text));
                 self.document.nodes[index as usize].end = index + 1;
+                self.document.nodes[index as usize].end_offset = end_offset;
             }
         }
         Ok(())
@@ -437,6 +453,7 @@ impl<'a> Builder<'a> {
             offset,
             parent: self.open.last().copied(),
             end: index,
+            end_offset: offset,
             kind,
         });
         index

@@ -11,7 +11,9 @@ mod function;
 mod id_trial;
 mod ik_trial;
 mod model;
+mod model_scaling;
 mod muscle;
+mod scale_setup;
 mod setup;
 mod storage;
 mod text;
@@ -31,6 +33,16 @@ pub use ik_trial::{
 pub use model::{
     read_osim_file, read_osim_file_parts, read_osim_str, read_osim_str_parts, MotionType,
     OsimCoordinate, OsimModel, OsimParts, OsimWarning,
+};
+pub use model_scaling::{
+    coordinate_paths, frame_names, marker_set_document, model_markers, muscle_defaults,
+    place_markers, read_marker_set_file, rename_model, replace_markers, scale_inertial,
+    scale_model_text, scale_muscle_lengths, scale_set_document, BodyScales, MarkerDefinition,
+    MassScaling,
+};
+pub use scale_setup::{
+    read_scale_setup_file, read_scale_setup_str, GenericModelSetup, ManualScale, MarkerPlacerSetup,
+    Measurement, ModelScalerSetup, ScaleSetup, ScalingStep,
 };
 pub use setup::{
     read_analyze_setup_file, read_analyze_setup_str, read_id_setup_file, read_id_setup_str,

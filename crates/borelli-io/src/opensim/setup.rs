@@ -182,7 +182,10 @@ pub fn read_ik_setup_str(
 }
 
 /// The target of an `<IKCoordinateTask>` from its `<value_type>` and `<value>`.
-fn coordinate_target(xml: &Xml, task: Node) -> Result<CoordinateTarget, OpenSimFileError> {
+pub(super) fn coordinate_target(
+    xml: &Xml,
+    task: Node,
+) -> Result<CoordinateTarget, OpenSimFileError> {
     let Some((element, value_type)) = xml.text_of(task, "value_type") else {
         return Ok(CoordinateTarget::DefaultValue);
     };

@@ -55,6 +55,7 @@ pub mod muscle_analysis;
 pub mod muscle_curves;
 pub mod muscle_method;
 pub mod notesbook_examples;
+mod scale;
 pub mod simulate;
 pub mod statics;
 pub mod stick_figure;
@@ -71,6 +72,10 @@ use crate::opensim::{IdTrialError, IkTrialError, OpenSimFileError, TableError};
 pub use inverse_dynamics::{read_external_loads, IdResults, InverseDynamicsTool};
 pub use inverse_kinematics::{IkOutputs, IkResults, InverseKinematicsTool};
 pub use muscle_analysis::{MuscleAnalysisResults, MuscleAnalysisTool};
+pub use scale::{
+    BodyScaling, MarkerPairDistance, MarkerPlacement, MeasurementResult, ScaleResults, ScaleTool,
+    StaticPose,
+};
 
 /// A tool of the lab pipeline.
 pub trait Tool {
