@@ -37,7 +37,8 @@ use crate::output::GlobalArgs;
   borelli anatomy muscles --joint knee --action flexion
   borelli anatomy range-of-motion elbow
   borelli anthropometry --subject male --height 1.78 --mass 75 --segment forearm
-  borelli convert walk.c3d --c3d-axes x:-90")]
+  borelli convert walk.c3d --c3d-axes x:-90
+  borelli scale --setup subject01_Setup_Scale.xml")]
 struct Cli {
     #[command(flatten)]
     global: GlobalArgs,
@@ -51,6 +52,7 @@ enum Command {
     Model(commands::model::ModelCommand),
     Fk(commands::fk::FkArgs),
     Ik(commands::ik::IkArgs),
+    Scale(commands::scale::ScaleArgs),
     Id(commands::id::IdArgs),
     Fd(commands::fd::FdArgs),
     Simulate(commands::simulate::SimulateArgs),
@@ -70,6 +72,7 @@ fn main() -> ExitCode {
         Command::Model(args) => commands::model::run(args, &cli.global),
         Command::Fk(args) => commands::fk::run(args, &cli.global),
         Command::Ik(args) => commands::ik::run(args, &cli.global),
+        Command::Scale(args) => commands::scale::run(args, &cli.global),
         Command::Id(args) => commands::id::run(args, &cli.global),
         Command::Fd(args) => commands::fd::run(args, &cli.global),
         Command::Simulate(args) => commands::simulate::run(args, &cli.global),

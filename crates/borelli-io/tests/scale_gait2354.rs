@@ -104,3 +104,52 @@ fn gait2354_markers_placed_in_opensims_pose_are_opensims() {
     // OpenSim's pose is printed to 8 decimals (1e-8 rad, 1e-8 m).
     assert!(worst < 1e-6, "placed markers differ by {worst} m");
 }
+
+/// The written models read back with Borelli's own `.osim` reader give the masses and marker
+/// locations the run reported.
+#[test]
+fn gait2354_written_models_read_back_with_the_reported_masses_and_markers() {
+    let Some(reference) = reference() else {
+        return;
+    };
+    let mut tool = ScaleTool::from_setup_file(&reference.setup).unwrap();
+    let folder = tempfile::tempdir().unwrap();
+    tool.set_output_folder(folder.path());
+    let results = tool.run(&mut |_| {}).unwrap();
+    let written = tool.write(&results).unwrap();
+    assert_eq!(written.len(), 4);
+    let placed = borelli_io::opensim::read_osim_file(folder.path().join("subject01_simbody.osim"))
+        .unwrap()
+        .model;
+    let scaled =
+        borelli_io::opensim::read_osim_file(folder.path().join("subject01_scaledOnly.osim"))
+            .unwrap()
+            .model;
+    for body in &results.bodies {
+        for model in [&placed, &scaled] {
+            let id = model.body_id(&body.body).unwrap();
+            assert!(
+                (model.body(id).mass - body.mass_kg).abs() < 1e-12,
+                "{}",
+                body.body
+            );
+        }
+    }
+    let pose = results.static_pose.as_ref().unwrap();
+    assert!(!pose.placements.is_empty());
+    for placement in &pose.placements {
+        let point = placed.point(placed.point_id(&placement.marker).unwrap());
+        let to = borelli_core::spatial::Vec3::from(placement.to_m);
+        assert!((point.location - to).norm() < 1e-12, "{}", placement.marker);
+        assert_eq!(placed.body(point.body).name, placement.body);
+    }
+    // Everything the run did not change is kept: the muscles and their geometry paths.
+    assert_eq!(placed.muscles().len(), 54);
+    let text = std::fs::read_to_string(folder.path().join("subject01_simbody.osim")).unwrap();
+    let generic =
+        std::fs::read_to_string(reference.setup.with_file_name("gait2354_simbody.osim")).unwrap();
+    assert_eq!(
+        text.matches("<!--").count(),
+        generic.matches("<!--").count()
+    );
+}

@@ -12,6 +12,7 @@ pub mod id;
 pub mod ik;
 pub mod model;
 pub mod muscle;
+pub mod scale;
 pub mod shared;
 pub mod simulate;
 pub mod statics;
