@@ -53,6 +53,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let settings = IdTrialSettings {
         lowpass_cutoff: Some(6.0),
         time_range: None,
+        ..Default::default()
     };
     let id = InverseDynamicsTool::new(
         ik.model().clone(),

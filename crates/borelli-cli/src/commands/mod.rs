@@ -1,5 +1,6 @@
 //! One module per subcommand; each has an `Args` struct for clap and a `run` function.
 
+pub mod analyze;
 pub mod anatomy;
 pub mod anthropometry;
 pub mod cg;

@@ -8,6 +8,7 @@ mod body_forces;
 mod crba;
 mod energy;
 pub mod integrate;
+mod joint_reaction;
 mod matrix_form;
 mod muscle_forces;
 mod rnea;
@@ -20,6 +21,7 @@ pub use integrate::{
     DormandPrinceSettings, IntegrationError, IntegrationStats, Integrator, IntegratorWorkspace,
     Rk4Settings,
 };
+pub use joint_reaction::{joint_reaction, JointReaction, ReactionBody};
 pub use matrix_form::{matrix_form, MatrixForm};
 pub use muscle_forces::{dynamic_muscle_forces, dynamic_muscle_forces_over_motion, InertialLoads};
 pub use rnea::{joint_wrench, rnea};

@@ -21,8 +21,8 @@ pub use mobility::{
 };
 pub use muscle::{
     active_path_points, compute_muscle_path, moment_arm_geometric, moment_arms, muscle_angle,
-    muscle_length, muscle_line_of_action, muscle_path, path_point_position, MusclePath,
-    PathPosition, PathVertexPosition, PathWorkspace, VertexSource,
+    muscle_length, muscle_line_of_action, muscle_path, path_point_position, visit_muscle_pulls,
+    MusclePath, PathPosition, PathVertexPosition, PathWorkspace, VertexSource,
 };
 pub use points::{
     body_angular_velocity, centre_of_mass_acceleration, centre_of_mass_position,

@@ -332,6 +332,32 @@ pub fn moment_arms(
     result
 }
 
+/// The forces a unit tension of `muscle` applies to the bodies along its path at the pose of the
+/// last forward-kinematics call, as OpenSim's `GeometryPath` applies a muscle's tension: at each
+/// vertex, `f_v` (ground axes, N per N of tension) toward its neighbours along the straight
+/// pieces, on the body the vertex moves with at its body-frame location; and, for a path point
+/// that moves with coordinates, the generalized force `f_v · ∂p_v/∂q` it adds along them. Calls
+/// `on_body(body, local point (m), force)` and `on_coordinate(coordinate, generalized force)`;
+/// allocates nothing. Their generalized force is [`moment_arms`].
+pub fn visit_muscle_pulls(
+    model: &Model,
+    data: &mut Data,
+    muscle: MuscleId,
+    mut on_body: impl FnMut(BodyId, &Vec3, &Vec3),
+    mut on_coordinate: impl FnMut(CoordinateId, f64),
+) {
+    muscle_path(model, data, muscle);
+    let workspace = std::mem::take(&mut data.path_workspace);
+    let path = &model.muscle(muscle).path;
+    for (v, f) in pulls(&workspace.path) {
+        on_body(v.body, &v.local, &f);
+        if let VertexSource::Point(k) = v.source {
+            moving_term(model, data, &path[k], v.body, &f, &mut on_coordinate);
+        }
+    }
+    data.path_workspace = workspace;
+}
+
 /// Each vertex of `path` with `f_v`, the sum of the unit vectors from it along its straight
 /// pieces toward its neighbours (arcs and zero-length pieces left out); vertices with no pull are
 /// skipped.

@@ -17,6 +17,20 @@ pub struct MeasuredMotionSettings {
     /// `None`: the record's first and last times. (OpenSim's own default, an infinite range,
     /// would also keep the padding.)
     pub time_range: Option<(f64, f64)>,
+    /// How the accelerations are taken from the coordinates.
+    pub accelerations: Accelerations,
+}
+
+/// Where a measured motion's accelerations come from: the two tools of OpenSim differ.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Accelerations {
+    /// The second derivative of each coordinate's spline (OpenSim's InverseDynamicsTool).
+    #[default]
+    SecondDerivative,
+    /// The derivative of a second quintic spline through the speeds sampled at the record's
+    /// stamps (OpenSim's AnalyzeTool: `GCVSplineSet(5, states)` over the coordinates and the
+    /// speeds `constructStorage(1)` makes, which a StaticOptimization differentiates).
+    OfSplinedSpeeds,
 }
 
 /// A column that cannot be filtered or splined.
@@ -46,6 +60,8 @@ pub struct MeasuredColumn {
 #[derive(Debug, Clone)]
 pub struct MeasuredMotion {
     splines: Vec<QuinticSpline>,
+    /// With [`Accelerations::OfSplinedSpeeds`], the splines of the speeds.
+    speed_splines: Option<Vec<QuinticSpline>>,
     times: Vec<f64>,
 }
 
@@ -123,12 +139,28 @@ impl MeasuredMotion {
             column.iter_mut().for_each(|v| *v = v.to_radians());
         }
         let splines = fit_quintic(&times, &values, &names)?;
+        let speed_splines = match settings.accelerations {
+            Accelerations::SecondDerivative => None,
+            Accelerations::OfSplinedSpeeds => {
+                let speeds: Vec<Vec<f64>> = splines
+                    .iter()
+                    .map(|s| {
+                        times
+                            .iter()
+                            .map(|&t| s.evaluate_at(s.position(t)).1)
+                            .collect()
+                    })
+                    .collect();
+                Some(fit_quintic(&times, &speeds, &names)?)
+            }
+        };
         let (first, last) = (times[0], times[times.len() - 1]);
         let (start, end) = settings.time_range.unwrap_or(recorded);
         let (start, end) = (start.max(first), end.min(last));
         let kept = times[find_index(&times, start)..=find_index(&times, end)].to_vec();
         Ok(MeasuredMotion {
             splines,
+            speed_splines,
             times: kept,
         })
     }
@@ -152,6 +184,11 @@ impl MeasuredMotion {
         };
         for (i, spline) in self.splines.iter().enumerate() {
             (q[i], v[i], a[i]) = spline.evaluate_at(position);
+        }
+        if let Some(speeds) = &self.speed_splines {
+            for (i, spline) in speeds.iter().enumerate() {
+                a[i] = spline.evaluate_at(position).1;
+            }
         }
     }
 }
@@ -230,6 +267,7 @@ mod tests {
         let settings = MeasuredMotionSettings {
             lowpass_cutoff: Some(6.0),
             time_range: Some((0.22, 0.71)),
+            ..Default::default()
         };
         let motion = MeasuredMotion::prepare(&times, vec![column], &settings).unwrap();
         assert!((motion.times()[0] - 0.2).abs() < 1e-12);

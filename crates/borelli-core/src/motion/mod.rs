@@ -27,7 +27,9 @@ pub use cycloidal::Cycloidal;
 pub use error::MotionError;
 pub use filter::{butterworth_lowpass, effective_cutoff, pad_mirrored};
 pub use linear::LinearRamp;
-pub use measured::{MeasuredColumn, MeasuredMotion, MeasuredMotionError, MeasuredMotionSettings};
+pub use measured::{
+    Accelerations, MeasuredColumn, MeasuredMotion, MeasuredMotionError, MeasuredMotionSettings,
+};
 pub use profile::{rate_times, sample_times, MotionProfile, MotionState, Samples, MAX_SAMPLES};
 pub use quintic::Quintic;
 pub use quintic_spline::{KnotPosition, QuinticKnots, QuinticSpline};

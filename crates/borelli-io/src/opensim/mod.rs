@@ -5,6 +5,7 @@
 //! `shared/fixtures/opensim/FORMATS.md`). Errors name the
 //! file, the line and column, and what was expected.
 
+mod actuators;
 mod error;
 mod external_loads;
 mod function;
@@ -19,6 +20,7 @@ mod trc;
 mod wrap;
 mod xml;
 
+pub use actuators::{read_actuators_file, read_actuators_str, ActuatorSet};
 pub use error::{IkTrialError, OpenSimFileError, TableError};
 pub use external_loads::{
     read_external_loads_file, read_external_loads_str, AppliedForce, ExternalForce, ExternalLoads,
@@ -34,8 +36,9 @@ pub use model::{
 };
 pub use setup::{
     read_analyze_setup_file, read_analyze_setup_str, read_id_setup_file, read_id_setup_str,
-    read_ik_setup_file, read_ik_setup_str, AnalyzeSetup, CoordinateTarget, IdSetup,
-    IkCoordinateTask, IkMarkerTask, IkSetup, MuscleAnalysisSetup,
+    read_ik_setup_file, read_ik_setup_str, Analysis, AnalyzeSetup, CoordinateTarget, IdSetup,
+    IkCoordinateTask, IkMarkerTask, IkSetup, JointReactionSetup, MuscleAnalysisSetup,
+    StaticOptimizationSetup,
 };
 pub use storage::{read_load_table, read_storage_file, read_storage_str, write_storage, Table};
 pub use trc::{read_marker_file, read_trc_file, read_trc_str, write_trc, LengthUnit, MarkerTable};

@@ -245,8 +245,8 @@ pub fn read_id_setup_str(
     })
 }
 
-/// An `<AnalyzeTool>` setup with its `<MuscleAnalysis>` (OpenSim's AnalyzeTool: the model's
-/// states along a coordinates file, an analysis recording each).
+/// An `<AnalyzeTool>` setup (OpenSim's AnalyzeTool: the model's states along a coordinates file,
+/// each analysis of its `<AnalysisSet>` recording them).
 #[derive(Debug, Clone, PartialEq)]
 pub struct AnalyzeSetup {
     /// The tool's `name` attribute: the first part of every results file's name.
@@ -255,14 +255,64 @@ pub struct AnalyzeSetup {
     pub model_file: Option<PathBuf>,
     /// `<coordinates_file>`, the motion (`.mot`/`.sto`, IK output).
     pub coordinates_file: Option<PathBuf>,
+    /// `<external_loads_file>`, the ExternalLoads XML (ground reactions).
+    pub external_loads_file: Option<PathBuf>,
+    /// `<force_set_files>`: force sets (residual and reserve actuators) added to the model's.
+    pub force_set_files: Vec<PathBuf>,
+    /// `<replace_force_set>`: the force sets replace the model's forces instead of joining them
+    /// (default false).
+    pub replace_force_set: bool,
     /// `<initial_time>` and `<final_time>`, s; `None` when either is absent: the whole motion.
     pub time_range: Option<(f64, f64)>,
     /// `<lowpass_cutoff_frequency_for_coordinates>`, Hz; `None` for OpenSim's −1 (not filtered).
     pub lowpass_cutoff_frequency_for_coordinates: Option<f64>,
     /// `<results_directory>` (default: the setup's folder).
     pub results_directory: PathBuf,
-    /// The first `<MuscleAnalysis>` of `<AnalysisSet>`.
-    pub muscle_analysis: MuscleAnalysisSetup,
+    /// The analyses Borelli runs, in file order, those switched off (`<on>false`) left out.
+    pub analyses: Vec<Analysis>,
+    /// The tags of the other analyses in the set (`<BodyKinematics>`), which Borelli does not run.
+    pub other_analyses: Vec<String>,
+}
+
+impl AnalyzeSetup {
+    /// The first `<MuscleAnalysis>`.
+    pub fn muscle_analysis(&self) -> Option<&MuscleAnalysisSetup> {
+        self.analyses.iter().find_map(|a| match a {
+            Analysis::Muscle(m) => Some(m),
+            _ => None,
+        })
+    }
+
+    /// The tags of every analysis in the set, as written (`<JointReaction>`).
+    pub fn analysis_tags(&self) -> Vec<String> {
+        self.analyses
+            .iter()
+            .map(|a| format!("<{}>", a.tag()))
+            .chain(self.other_analyses.iter().map(|t| format!("<{t}>")))
+            .collect()
+    }
+}
+
+/// An analysis of an AnalyzeTool that Borelli runs.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Analysis {
+    /// `<MuscleAnalysis>`.
+    Muscle(MuscleAnalysisSetup),
+    /// `<StaticOptimization>`.
+    StaticOptimization(StaticOptimizationSetup),
+    /// `<JointReaction>`.
+    JointReaction(JointReactionSetup),
+}
+
+impl Analysis {
+    /// The analysis' element name.
+    pub fn tag(&self) -> &'static str {
+        match self {
+            Analysis::Muscle(_) => "MuscleAnalysis",
+            Analysis::StaticOptimization(_) => "StaticOptimization",
+            Analysis::JointReaction(_) => "JointReaction",
+        }
+    }
 }
 
 /// A `<MuscleAnalysis>`: which muscles, about which coordinates, and whether their moments too.
@@ -278,6 +328,46 @@ pub struct MuscleAnalysisSetup {
     pub compute_moments: bool,
 }
 
+/// A `<StaticOptimization>`: the activations of least effort `Σ |aᵢ|^p` that produce the
+/// motion's generalized forces.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StaticOptimizationSetup {
+    /// The analysis' `name` attribute (`StaticOptimization`), the middle part of its files' names.
+    pub name: String,
+    /// `<activation_exponent>` p (default 2).
+    pub activation_exponent: f64,
+    /// `<use_muscle_physiology>`: a muscle's strength is its force–length–velocity capacity at
+    /// the pose, not its maximum isometric force (default true).
+    pub use_muscle_physiology: bool,
+    /// `<optimizer_convergence_criterion>` (default 1e-4): OpenSim's optimizer tolerance.
+    /// Borelli's solver converges to rounding whatever it says.
+    pub convergence_criterion: f64,
+    /// `<start_time>`, `<end_time>` of the analysis, s, when both are given.
+    pub time_range: Option<(f64, f64)>,
+    /// `<step_interval>`: every n-th frame is analysed (default 1).
+    pub step_interval: usize,
+}
+
+/// A `<JointReaction>`: the loads the named joints carry from a forces file's muscle and
+/// actuator forces.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointReactionSetup {
+    /// The analysis' `name` attribute (`JointReaction`), the middle part of its file's name.
+    pub name: String,
+    /// `<forces_file>`: the actuators' forces per frame (a static optimization's `_force.sto`),
+    /// against the setup's folder.
+    pub forces_file: Option<PathBuf>,
+    /// `<joint_names>`; empty for `all`.
+    pub joint_names: Vec<String>,
+    /// `<apply_on_bodies>`: `child` or `parent` per joint (one word for all; default `child`).
+    pub apply_on_bodies: Vec<String>,
+    /// `<express_in_frame>`: `ground`, `child`, `parent` or a body name per joint (one word for
+    /// all; default `ground`).
+    pub express_in_frame: Vec<String>,
+    /// `<start_time>`, `<end_time>` of the analysis, s, when both are given.
+    pub time_range: Option<(f64, f64)>,
+}
+
 /// Reads the AnalyzeTool setup file at `path` (see [`read_analyze_setup_str`]).
 pub fn read_analyze_setup_file(path: impl AsRef<Path>) -> Result<AnalyzeSetup, OpenSimFileError> {
     let path = path.as_ref();
@@ -286,9 +376,11 @@ pub fn read_analyze_setup_file(path: impl AsRef<Path>) -> Result<AnalyzeSetup, O
 }
 
 /// Reads an `<AnalyzeTool>` setup from XML `text`; `origin` names it in errors and relative paths
-/// resolve against `folder`. The tool must have a `<MuscleAnalysis>` in `<AnalysisSet>`
-/// `<objects>`, whose `<muscle_list>` and `<moment_arm_coordinate_list>` are names separated by
-/// spaces (`all`, the default, for every one). Absent settings take OpenSim's defaults.
+/// resolve against `folder`. The analyses of `<AnalysisSet>` `<objects>` that Borelli runs are
+/// read (`<MuscleAnalysis>`, `<StaticOptimization>`, `<JointReaction>`), the others named in
+/// [`AnalyzeSetup::other_analyses`]; lists of names are separated by spaces (`all`, the default,
+/// for every one). Absent settings take OpenSim's defaults. A set with no analysis at all is an
+/// error.
 pub fn read_analyze_setup_str(
     text: &str,
     origin: &str,
@@ -296,32 +388,22 @@ pub fn read_analyze_setup_str(
 ) -> Result<AnalyzeSetup, OpenSimFileError> {
     let xml = Xml::parse(text, origin)?;
     let tool = xml.tool("AnalyzeTool")?;
-    let objects = child(tool, "AnalysisSet").and_then(|set| child(set, "objects"));
-    let analysis = objects
-        .and_then(|objects| child(objects, "MuscleAnalysis"))
-        .ok_or_else(|| {
-            let found: Vec<String> = objects
-                .into_iter()
-                .flat_map(|o| o.children().filter(Node::is_element))
-                .map(|a| format!("<{}>", a.tag_name()))
-                .collect();
-            match found.as_slice() {
-                [] => OpenSimFileError::Missing {
-                    at: xml.at(tool),
-                    what: "<MuscleAnalysis> in <AnalysisSet><objects>".to_string(),
-                },
-                _ => OpenSimFileError::Unsupported {
-                    at: xml.at(tool),
-                    what: format!(
-                        "an <AnalyzeTool> running {} (Borelli runs its <MuscleAnalysis>)",
-                        found.join(", ")
-                    ),
-                },
-            }
-        })?;
-    let names = |tag: &str| {
+    let objects: Vec<Node> = child(tool, "AnalysisSet")
+        .and_then(|set| child(set, "objects"))
+        .into_iter()
+        .flat_map(|o| o.children().filter(Node::is_element))
+        .collect();
+    if objects.is_empty() {
+        return Err(OpenSimFileError::Missing {
+            at: xml.at(tool),
+            what: "an analysis (<MuscleAnalysis>, <StaticOptimization>, <JointReaction>) in \
+                   <AnalysisSet><objects>"
+                .to_string(),
+        });
+    }
+    let names = |node: Node, tag: &str| {
         let names: Vec<String> = xml
-            .text_of(analysis, tag)
+            .text_of(node, tag)
             .map(|(_, text)| text.split_whitespace().map(str::to_string).collect())
             .unwrap_or_default();
         if names.iter().any(|n| n.eq_ignore_ascii_case("all")) {
@@ -330,32 +412,95 @@ pub fn read_analyze_setup_str(
             names
         }
     };
-    let time_range = match (
-        xml.number(tool, "initial_time")?,
-        xml.number(tool, "final_time")?,
-    ) {
-        (Some(first), Some(last)) => Some((first, last)),
-        _ => None,
+    let words = |node: Node, tag: &str| -> Vec<String> {
+        xml.text_of(node, tag)
+            .map(|(_, text)| text.split_whitespace().map(str::to_string).collect())
+            .unwrap_or_default()
     };
+    let range = |node: Node, first: &str, last: &str| -> Result<_, OpenSimFileError> {
+        Ok(match (xml.number(node, first)?, xml.number(node, last)?) {
+            (Some(a), Some(b)) => Some((a, b)),
+            _ => None,
+        })
+    };
+    let mut analyses = Vec::new();
+    let mut other_analyses = Vec::new();
+    for analysis in objects {
+        if !xml.flag(analysis, "on")?.unwrap_or(true) {
+            continue;
+        }
+        let name = |default: &str| analysis.attribute("name").unwrap_or(default).to_string();
+        match analysis.tag_name() {
+            "MuscleAnalysis" => analyses.push(Analysis::Muscle(MuscleAnalysisSetup {
+                name: name("MuscleAnalysis"),
+                muscles: names(analysis, "muscle_list"),
+                moment_arm_coordinates: names(analysis, "moment_arm_coordinate_list"),
+                compute_moments: xml.flag(analysis, "compute_moments")?.unwrap_or(true),
+            })),
+            "StaticOptimization" => {
+                let step = xml.number(analysis, "step_interval")?.unwrap_or(1.0);
+                if !(step >= 1.0 && step.fract() == 0.0) {
+                    return Err(OpenSimFileError::Invalid {
+                        at: xml.at(child(analysis, "step_interval").unwrap_or(analysis)),
+                        expected: "a whole number ≥ 1 in <step_interval>".to_string(),
+                        found: step.to_string(),
+                    });
+                }
+                let exponent = xml.number(analysis, "activation_exponent")?.unwrap_or(2.0);
+                if !(exponent.is_finite() && exponent >= 1.0) {
+                    return Err(OpenSimFileError::Invalid {
+                        at: xml.at(child(analysis, "activation_exponent").unwrap_or(analysis)),
+                        expected: "a number ≥ 1 in <activation_exponent>".to_string(),
+                        found: exponent.to_string(),
+                    });
+                }
+                analyses.push(Analysis::StaticOptimization(StaticOptimizationSetup {
+                    name: name("StaticOptimization"),
+                    activation_exponent: exponent,
+                    use_muscle_physiology: xml
+                        .flag(analysis, "use_muscle_physiology")?
+                        .unwrap_or(true),
+                    convergence_criterion: xml
+                        .number(analysis, "optimizer_convergence_criterion")?
+                        .unwrap_or(1e-4),
+                    time_range: range(analysis, "start_time", "end_time")?,
+                    step_interval: step as usize,
+                }))
+            }
+            "JointReaction" => analyses.push(Analysis::JointReaction(JointReactionSetup {
+                name: name("JointReaction"),
+                forces_file: xml.path(analysis, "forces_file", folder),
+                joint_names: names(analysis, "joint_names"),
+                apply_on_bodies: words(analysis, "apply_on_bodies"),
+                express_in_frame: words(analysis, "express_in_frame"),
+                time_range: range(analysis, "start_time", "end_time")?,
+            })),
+            other => other_analyses.push(other.to_string()),
+        }
+    }
     Ok(AnalyzeSetup {
         name: tool.attribute("name").unwrap_or_default().to_string(),
         model_file: xml.path(tool, "model_file", folder),
         coordinates_file: xml.path(tool, "coordinates_file", folder),
-        time_range,
+        external_loads_file: xml.path(tool, "external_loads_file", folder),
+        force_set_files: xml
+            .text_of(tool, "force_set_files")
+            .map(|(_, text)| {
+                text.split_whitespace()
+                    .filter(|f| *f != "Unassigned")
+                    .map(|f| folder.join(f))
+                    .collect()
+            })
+            .unwrap_or_default(),
+        replace_force_set: xml.flag(tool, "replace_force_set")?.unwrap_or(false),
+        time_range: range(tool, "initial_time", "final_time")?,
         lowpass_cutoff_frequency_for_coordinates: xml
             .number(tool, "lowpass_cutoff_frequency_for_coordinates")?
             .filter(|&f| f > 0.0),
         results_directory: xml
             .path(tool, "results_directory", folder)
             .unwrap_or_else(|| folder.to_path_buf()),
-        muscle_analysis: MuscleAnalysisSetup {
-            name: analysis
-                .attribute("name")
-                .unwrap_or("MuscleAnalysis")
-                .to_string(),
-            muscles: names("muscle_list"),
-            moment_arm_coordinates: names("moment_arm_coordinate_list"),
-            compute_moments: xml.flag(analysis, "compute_moments")?.unwrap_or(true),
-        },
+        analyses,
+        other_analyses,
     })
 }

@@ -65,6 +65,7 @@ impl InverseDynamicsTool {
         let settings = IdTrialSettings {
             lowpass_cutoff: setup.lowpass_cutoff_frequency_for_coordinates,
             time_range: setup.time_range,
+            ..Default::default()
         };
         let excluded = |keyword: &str| {
             setup

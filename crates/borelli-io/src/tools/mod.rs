@@ -9,6 +9,10 @@
 //!   (`<InverseDynamicsTool>`).
 //! - [`MuscleAnalysisTool`]: muscle lengths, moment arms, fibre states and forces along a
 //!   measured motion (`<AnalyzeTool>` with a `<MuscleAnalysis>`).
+//! - [`StaticOptimizationTool`]: the muscle activations and actuator controls of least effort
+//!   that produce a measured motion (`<AnalyzeTool>` with a `<StaticOptimization>`).
+//! - [`JointReactionTool`]: the loads joints carry under a forces file's muscle and actuator
+//!   forces (`<AnalyzeTool>` with a `<JointReaction>`).
 //!
 //! Beside them, the studies every front-end runs on a model, each returning a typed,
 //! serializable result, with its notes as values:
@@ -48,6 +52,7 @@ pub mod forward_kinematics;
 mod inverse_dynamics;
 mod inverse_kinematics;
 pub mod inverse_pose;
+pub mod joint_reaction;
 pub mod loads;
 pub mod model_export;
 pub mod model_info;
@@ -56,6 +61,7 @@ pub mod muscle_curves;
 pub mod muscle_method;
 pub mod notesbook_examples;
 pub mod simulate;
+pub mod static_optimization;
 pub mod statics;
 pub mod stick_figure;
 pub mod units;
@@ -70,7 +76,9 @@ use crate::opensim::{IdTrialError, IkTrialError, OpenSimFileError, TableError};
 
 pub use inverse_dynamics::{read_external_loads, IdResults, InverseDynamicsTool};
 pub use inverse_kinematics::{IkOutputs, IkResults, InverseKinematicsTool};
+pub use joint_reaction::{JointReactionResults, JointReactionTool};
 pub use muscle_analysis::{MuscleAnalysisResults, MuscleAnalysisTool};
+pub use static_optimization::{StaticOptimizationResults, StaticOptimizationTool};
 
 /// A tool of the lab pipeline.
 pub trait Tool {

@@ -16,8 +16,8 @@ use std::path::{Path, PathBuf};
 use borelli_core::kinematics::{forward_kinematics, moment_arms, muscle_length, KinematicsError};
 use borelli_core::model::{CoordinateId, CoordinateKind, Data, Model, MuscleId};
 use borelli_core::motion::{
-    CoordinateRange, JointSamples, MeasuredColumn, MeasuredMotion, MeasuredMotionSettings,
-    MotionError, ProfileKind, TrajectorySpec,
+    Accelerations, CoordinateRange, JointSamples, MeasuredColumn, MeasuredMotion,
+    MeasuredMotionSettings, MotionError, ProfileKind, TrajectorySpec,
 };
 use borelli_core::muscle::{
     CurveSet, HillTypeMuscle, MuscleError, MuscleTendonEquilibrium, TendonModel,
@@ -289,6 +289,13 @@ impl MuscleAnalysisTool {
     /// MuscleAnalysis (a JointReaction) is an error naming the analyses found.
     pub fn from_setup_file(path: &Path) -> Result<Self, ToolError> {
         let setup = read_analyze_setup_file(path)?;
+        let Some(analysis) = setup.muscle_analysis().cloned() else {
+            return Err(ToolError::Invalid(format!(
+                "{}: the AnalyzeTool runs {}, not a <MuscleAnalysis>; `borelli analyze --setup` runs it",
+                path.display(),
+                setup.analysis_tags().join(", ")
+            )));
+        };
         let missing = |what| ToolError::MissingSetting {
             setup: path.display().to_string(),
             what,
@@ -314,6 +321,7 @@ impl MuscleAnalysisTool {
         let settings = MeasuredMotionSettings {
             lowpass_cutoff: setup.lowpass_cutoff_frequency_for_coordinates,
             time_range: setup.time_range,
+            accelerations: Accelerations::OfSplinedSpeeds,
         };
         let mut tool = Self::new(
             model,
@@ -321,7 +329,6 @@ impl MuscleAnalysisTool {
             &coordinates_file.display().to_string(),
             &settings,
         )?;
-        let analysis = &setup.muscle_analysis;
         let in_setup = |e: ToolError| ToolError::Invalid(format!("{}: {e}", path.display()));
         tool.set_muscle_list(&analysis.muscles).map_err(in_setup)?;
         tool.set_moment_arm_coordinate_list(&analysis.moment_arm_coordinates)

@@ -49,6 +49,7 @@ pub fn run(args: &IdArgs, global: &GlobalArgs) -> Result<()> {
             let settings = borelli_io::opensim::IdTrialSettings {
                 lowpass_cutoff: args.lowpass,
                 time_range: None,
+                ..Default::default()
             };
             let origin = coordinates.display().to_string();
             InverseDynamicsTool::new(model, &table, &origin, loads, settings)?

@@ -7,11 +7,16 @@
 //! - [`static_optimization`]: minimum `Σ (tᵢ / Fmaxᵢ)^p` subject to equilibrium and
 //!   `0 ≤ tᵢ ≤ Fmaxᵢ`, by the interior-point conic solver clarabel, reporting the equations no
 //!   admissible tensions can meet.
+//! - [`minimize_effort`]: minimum `Σ |xᵢ|^p` subject to `A x = b` and each control's own bounds
+//!   (muscles, reserves, residuals), by semismooth Newton on the dual, warm-started frame to
+//!   frame: the static optimization of a measured motion.
 
+mod effort;
 mod error;
 mod nnls;
 mod static_optimization;
 
+pub use effort::{minimize_effort, EffortError, EffortSolution, EffortWorkspace};
 pub use error::{EntryIndex, SolverError, StaticOptimizationError, UnmetEquation};
 pub use nnls::{nnls, NnlsSolution, NnlsWorkspace};
 pub use static_optimization::{

@@ -47,6 +47,7 @@ pub fn run(args: &AnalyzeArgs, global: &GlobalArgs) -> Result<()> {
         let measured = MeasuredMotionSettings {
             lowpass_cutoff: args.lowpass,
             time_range,
+            accelerations: borelli_core::motion::Accelerations::OfSplinedSpeeds,
         };
         let mut tool =
             MuscleAnalysisTool::new(model, &table, &file.display().to_string(), &measured)?;

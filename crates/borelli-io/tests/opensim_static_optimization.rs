@@ -1,0 +1,155 @@
+//! Static optimization of the gait2354 walk against OpenSim 4.6's
+//! (`gait2354/OutputReference/opensim46/ResultsStaticOptimization`).
+//!
+//! Each muscle's strength at every frame (its force over its activation) is OpenSim's to 1e-4
+//! relative, and Borelli meets the generalized forces to rounding. OpenSim's optimizer stops at
+//! the setup's `optimizer_convergence_criterion` 1e-4: its controls, put back into the model,
+//! leave accelerations several rad/s² from the motion's, and its cost Σ a² is above Borelli's at
+//! most frames. So the activations are compared within 0.03 (largest difference found 0.026,
+//! psoas_l in swing), forces within 2.5 % of F₀ (found 1.95 %) and the residual and reserve
+//! actuators within 1.5 N or N·m (found 1.35). Run to convergence (1e-8, `bench/opensim_static_optimization.sh`)
+//! OpenSim agrees with Borelli to 0.002 on every actuator, except at the frames where its
+//! optimizer reports a failed restoration.
+
+mod shared;
+
+use borelli_io::c3d::C3dSettings;
+use borelli_io::opensim::{read_storage_file, Table};
+use borelli_io::tools::static_optimization::TrialMethod;
+use borelli_io::tools::{StaticOptimizationTool, Tool};
+
+fn reference(name: &str) -> Option<Table> {
+    shared::shared_file(&format!(
+        "fixtures/opensim/gait2354/OutputReference/opensim46/ResultsStaticOptimization/subject01_walk1_StaticOptimization_{name}.sto"
+    ))
+    .map(|p| read_storage_file(p).unwrap())
+}
+
+fn tool() -> Option<StaticOptimizationTool> {
+    let setup =
+        shared::shared_file("fixtures/opensim/gait2354/subject01_Setup_StaticOptimization.xml")?;
+    Some(StaticOptimizationTool::from_setup_file(&setup, &C3dSettings::default()).unwrap())
+}
+
+/// The largest |ours − theirs| of column `label`, rows matched by nearest time.
+fn largest_difference(ours: &Table, theirs: &Table, label: &str) -> f64 {
+    let a = ours
+        .column(label)
+        .unwrap_or_else(|| panic!("no column {label} in ours"));
+    let b = theirs
+        .column(label)
+        .unwrap_or_else(|| panic!("no column {label} in OpenSim's"));
+    ours.times()
+        .iter()
+        .zip(a)
+        .map(|(t, x)| {
+            let (k, _) = theirs
+                .times()
+                .iter()
+                .enumerate()
+                .min_by(|p, q| (p.1 - t).abs().total_cmp(&(q.1 - t).abs()))
+                .unwrap();
+            assert!(
+                (theirs.times()[k] - t).abs() < 1e-3,
+                "no OpenSim row at {t}"
+            );
+            (x - b[k]).abs()
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn gait2354_walk_activations_and_forces_match_opensim_46() {
+    let (Some(tool), Some(activations), Some(forces)) =
+        (tool(), reference("activation"), reference("force"))
+    else {
+        return;
+    };
+    let results = tool.run(&mut |_| {}).unwrap();
+    assert_eq!(results.activations.row_count(), activations.row_count());
+    let model = &tool.trial().model().model;
+    let mut worst_activation = (0.0, String::new());
+    let mut worst_force = (0.0, String::new());
+    for muscle in model.muscles() {
+        let da = largest_difference(&results.activations, &activations, &muscle.name);
+        let f0 = muscle.physiology.unwrap().parameters.max_isometric_force;
+        let df = largest_difference(&results.forces, &forces, &muscle.name) / f0;
+        if da > worst_activation.0 {
+            worst_activation = (da, muscle.name.clone());
+        }
+        if df > worst_force.0 {
+            worst_force = (df, muscle.name.clone());
+        }
+    }
+    let mut worst_actuator = (0.0, String::new());
+    for actuator in tool.actuators() {
+        let d = largest_difference(&results.forces, &forces, &actuator.name);
+        if d > worst_actuator.0 {
+            worst_actuator = (d, actuator.name.clone());
+        }
+    }
+    eprintln!("largest differences: activation {worst_activation:?}, force/F0 {worst_force:?}, actuator {worst_actuator:?}");
+    assert!(worst_activation.0 < 0.03, "{worst_activation:?}");
+    assert!(worst_force.0 < 0.025, "{worst_force:?}");
+    assert!(worst_actuator.0 < 1.5, "{worst_actuator:?}");
+    // The strengths: force over activation, muscle by muscle and frame by frame.
+    for muscle in model.muscles() {
+        let (fa, aa) = (
+            results.forces.column(&muscle.name).unwrap(),
+            results.activations.column(&muscle.name).unwrap(),
+        );
+        let (fb, ab) = (
+            forces.column(&muscle.name).unwrap(),
+            activations.column(&muscle.name).unwrap(),
+        );
+        for k in 0..fa.len() {
+            let (ours, theirs) = (fa[k] / aa[k], fb[k] / ab[k]);
+            assert!(
+                (ours - theirs).abs() <= 1e-4 * theirs.abs().max(1.0),
+                "{} frame {k}: {ours} vs {theirs}",
+                muscle.name
+            );
+        }
+    }
+    assert!(
+        results.residuals.iter().all(|r| *r < 1e-6),
+        "{:?}",
+        results.residuals
+    );
+}
+
+#[test]
+fn the_notesbook_methods_run_over_the_same_trial_and_meet_the_generalized_forces() {
+    let Some(mut tool) = tool() else {
+        return;
+    };
+    for method in [
+        TrialMethod::Pseudoinverse,
+        TrialMethod::NonNegativeLeastSquares,
+        TrialMethod::LeastEffort { exponent: 3.0 },
+    ] {
+        tool.set_method(method).unwrap();
+        let results = tool.run(&mut |_| {}).unwrap();
+        let worst = results.residuals.iter().fold(0.0_f64, |a, b| a.max(*b));
+        assert!(worst < 1e-6, "{}: residual {worst}", method.name());
+        let activations = &results.activations;
+        let muscles = tool.trial().model().model.muscles().len();
+        match method {
+            TrialMethod::NonNegativeLeastSquares => {
+                for label in &activations.labels()[..muscles] {
+                    assert!(activations.column(label).unwrap().iter().all(|a| *a >= 0.0));
+                }
+            }
+            TrialMethod::LeastEffort { .. } => {
+                for label in &activations.labels()[..muscles] {
+                    assert!(activations
+                        .column(label)
+                        .unwrap()
+                        .iter()
+                        .all(|a| (0.01 - 1e-12..=1.0 + 1e-12).contains(a)));
+                }
+            }
+            TrialMethod::Pseudoinverse => {}
+        }
+    }
+}
