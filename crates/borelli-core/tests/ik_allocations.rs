@@ -113,3 +113,66 @@ fn a_solve_with_a_coupler_allocates_nothing() {
     assert!(iterations > 0);
     assert!((elbow - 0.9).abs() < 1e-8, "{elbow}");
 }
+
+/// A trial's frames through the tracker allocate nothing once it exists, the restarts of a
+/// solution on a range bound (the staged first frame, the free optimum, the middle of the
+/// ranges) included.
+#[test]
+fn tracked_frames_with_restarts_allocate_nothing() {
+    use borelli_core::kinematics::inverse::IkTracker;
+    use borelli_core::model::{BodySpec, CoordinateSpec, JointKind, JointSpec, ModelBuilder};
+    use borelli_core::spatial::{Mat3, Transform, Vec3};
+    let mut b = ModelBuilder::new("bounded arm");
+    for name in ["upper", "fore"] {
+        b.add_body(BodySpec {
+            name: name.into(),
+            mass: 1.0,
+            centre_of_mass: Vec3::zeros(),
+            inertia: Mat3::identity() * 0.01,
+        });
+    }
+    b.add_joint(
+        JointSpec::new(
+            "shoulder",
+            JointKind::Revolute { axis: Vec3::z() },
+            "ground",
+            "upper",
+        )
+        .with_coordinates(vec![CoordinateSpec::new("shoulder", [-3.0, 3.0])]),
+    );
+    b.add_joint(
+        JointSpec::new(
+            "elbow",
+            JointKind::Revolute { axis: Vec3::z() },
+            "upper",
+            "fore",
+        )
+        .at(Transform::from_translation(Vec3::new(0.3, 0.0, 0.0)))
+        .with_coordinates(vec![CoordinateSpec::new("elbow", [0.0, 2.5])]),
+    );
+    let model = b.build().unwrap();
+    let mut data = Data::new(&model);
+    let hand = Vec3::new(0.3, 0.0, 0.0);
+    let mut targets = Vec::new();
+    for k in 0..20 {
+        forward_kinematics(&model, &mut data, &[-1.2 + 0.01 * k as f64, 1.0]).unwrap();
+        targets.push(IkTarget::point(
+            BodyId(2),
+            hand,
+            point_position(&data, BodyId(2), &hand),
+        ));
+    }
+    let mut tracker = IkTracker::new(&model, 1);
+    let settings = IkSettings::default();
+    let before = allocations();
+    let (mut restarts, mut iterations) = (0, 0);
+    for target in &targets {
+        let frame = tracker
+            .solve_frame(&model, std::slice::from_ref(target), &settings)
+            .unwrap();
+        restarts += frame.restarts;
+        iterations += frame.iterations;
+    }
+    assert_eq!(allocations() - before, 0, "{iterations} iterations");
+    assert!(restarts > 0);
+}

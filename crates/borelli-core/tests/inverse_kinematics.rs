@@ -1084,3 +1084,106 @@ fn bad_couplers_are_errors_naming_the_coupler() {
         assert!(message.starts_with("coordinate coupler '"), "{message}");
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// A trial of frames: restarts when a solution rests on a range bound.
+
+/// A planar arm of two 0.3 m links turning about +Z, the elbow kept in [0, 2.5] rad and starting
+/// straight (at its lower bound), its hand at the forearm's end.
+fn bounded_planar_arm() -> Model {
+    let mut b = ModelBuilder::new("bounded arm");
+    for name in ["upper", "fore"] {
+        b.add_body(BodySpec {
+            name: name.into(),
+            mass: 1.0,
+            centre_of_mass: Vec3::new(0.15, 0.0, 0.0),
+            inertia: Mat3::identity() * 0.01,
+        });
+    }
+    b.add_joint(
+        JointSpec::new(
+            "shoulder",
+            JointKind::Revolute { axis: Vec3::z() },
+            "ground",
+            "upper",
+        )
+        .with_coordinates(vec![CoordinateSpec::new("shoulder", [-PI, PI])]),
+    );
+    b.add_joint(
+        JointSpec::new(
+            "elbow",
+            JointKind::Revolute { axis: Vec3::z() },
+            "upper",
+            "fore",
+        )
+        .at(Transform::from_translation(Vec3::new(0.3, 0.0, 0.0)))
+        .with_coordinates(vec![CoordinateSpec::new("elbow", [0.0, 2.5])]),
+    );
+    b.add_point(PointSpec {
+        name: "hand".into(),
+        body: "fore".into(),
+        location: Vec3::new(0.3, 0.0, 0.0),
+        kind: PointKind::Marker,
+    });
+    b.build().unwrap()
+}
+
+/// The hand of `bounded_planar_arm` placed below the straight arm with the elbow bent +1: from
+/// the straight start the gradient bends the elbow the other way, into its bound, and a bounded
+/// solve stops with the straight arm pointing at the hand. The tracker's restarts find the bent
+/// arm, the only fit inside the range.
+#[test]
+fn a_solve_stopped_on_a_range_bound_is_restarted_until_it_reaches_the_fit_inside_the_range() {
+    let arm = bounded_planar_arm();
+    let q_true = [-1.2, 1.0];
+    let targets = targets_at(&arm, &q_true, false);
+    let settings = IkSettings::default();
+    // A single bounded solve from the straight arm stops on the elbow's bound.
+    let mut ws = IkWorkspace::new(&arm, targets.len());
+    let stuck = inverse_kinematics(&arm, &mut ws, &targets, &[0.0, 0.0], &settings).unwrap();
+    assert_eq!(stuck.q[1], 0.0, "elbow {}", stuck.q[1]);
+    assert!(stuck.max_error > 0.05, "{}", stuck.max_error);
+
+    let mut tracker = IkTracker::new(&arm, targets.len());
+    let frame = tracker.solve_frame(&arm, &targets, &settings).unwrap();
+    assert!(frame.restarts > 0 && frame.improved);
+    assert!(frame.target_errors[0] < 1e-9, "{:?}", frame.target_errors);
+    assert!((frame.q[0] - q_true[0]).abs() < 1e-8 && (frame.q[1] - q_true[1]).abs() < 1e-8);
+    assert!(frame.objective < 1e-18 && frame.iterations > stuck.iterations);
+    // The next frame starts from that fit: the same hand is reached at once, with no restart.
+    let next = tracker.solve_frame(&arm, &targets, &settings).unwrap();
+    assert_eq!((next.restarts, next.improved), (0, false));
+    assert!(next.target_errors[0] < 1e-9);
+}
+
+/// A fit that rests on a bound because the data asks for more than the range allows is kept, and
+/// while it stays there later frames restart at growing intervals, not every frame.
+#[test]
+fn a_true_optimum_on_a_bound_is_kept_and_restarts_grow_sparse() {
+    let arm = bounded_planar_arm();
+    let hand = arm.point(arm.point_id("hand").unwrap());
+    let mut tracker = IkTracker::new(&arm, 1);
+    let settings = IkSettings::default();
+    let mut restarted = Vec::new();
+    for frame in 0..40 {
+        // The hand 0.7 m away, out of the arm's 0.6 m reach, while it sweeps round: the straight
+        // arm, its elbow on its bound, points at it.
+        let angle = 0.5 + 0.01 * frame as f64;
+        let position = 0.7 * Vec3::new(angle.cos(), angle.sin(), 0.0);
+        let target = IkTarget::point(hand.body, hand.location, position);
+        let solved = tracker.solve_frame(&arm, &[target], &settings).unwrap();
+        assert!(solved.q[1] < 1e-6, "frame {frame}: elbow {}", solved.q[1]);
+        assert!(
+            (solved.q[0] - angle).abs() < 1e-6,
+            "frame {frame}: {}",
+            solved.q[0]
+        );
+        assert!((solved.target_errors[0] - 0.1).abs() < 1e-9);
+        assert!(!solved.improved);
+        if solved.restarts > 0 {
+            restarted.push(frame);
+        }
+    }
+    assert_eq!(restarted, [0, 2, 6, 14, 30]);
+    assert_eq!(MAX_RESTART_INTERVAL, 16);
+}

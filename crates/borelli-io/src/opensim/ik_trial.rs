@@ -10,11 +10,14 @@
 //! over the markers present in that frame and the applied coordinate tasks, minimized by
 //! [`inverse_kinematics`] (which minimizes `½ Σ w′|e|²`: marker weights enter as `wᵢ / Σ wᵢ`,
 //! coordinate weights as `2 ωⱼ`), with clamped coordinates inside their ranges (OpenSim's
-//! `AssemblySolver` restricts only those) and locked coordinates held at their defaults.
+//! `AssemblySolver` restricts only those) and locked coordinates held at their defaults. The
+//! frames go through an [`IkTracker`]: a solution that rests on a range bound is solved again from
+//! other starts (for the first frame, the default pose staged outward from the pelvis), so that
+//! the fit does not stop on a bound its optimum does not lie on.
+//!
+//! [`inverse_kinematics`]: borelli_core::kinematics::inverse::inverse_kinematics
 
-use borelli_core::kinematics::inverse::{
-    inverse_kinematics, IkSettings, IkStatus, IkTarget, IkWorkspace,
-};
+use borelli_core::kinematics::inverse::{IkSettings, IkStatus, IkTarget, IkTracker};
 use borelli_core::model::{PointId, PointKind};
 
 use super::error::{IkTrialError, TableError};
@@ -58,7 +61,7 @@ pub struct IkFrame {
     /// The largest ‖eᵢ‖, m.
     #[serde(rename = "max_error_m")]
     pub max_error: f64,
-    /// Solver iterations.
+    /// Solver iterations, those of restarts from other starts included.
     pub iterations: usize,
     /// Why the solver stopped.
     pub status: IkStatus,
@@ -121,8 +124,10 @@ fn model_marker(model: &LoadedModel, name: &str) -> Option<usize> {
 
 /// Solves the frames of `markers` that `tasks.time_range` selects, each from the previous frame's
 /// solution (the first from the model's default pose), with the clamped coordinates of `model`
-/// inside their ranges. `progress(done, total)` is called after every frame (see
-/// [`ik_tool_settings`] for OpenSim's `settings`).
+/// inside their ranges; a frame whose solution rests on a range bound is also solved from other
+/// starts and keeps the lowest objective ([`IkTracker`]; [`IkFrame::iterations`] counts every
+/// solve). `progress(done, total)` is called after every frame (see [`ik_tool_settings`] for
+/// OpenSim's `settings`).
 ///
 /// Errors when no marker is common to the model, the marker file and the applied tasks, no frame
 /// lies in the time range, a coordinate task names a coordinate the model lacks (or a `from_file`
@@ -190,7 +195,7 @@ pub fn solve_ik_trial(
         return Err(IkTrialError::NoFrames { first, last });
     }
 
-    let mut workspace = IkWorkspace::new(m, used.len() + coordinate_tasks.len());
+    let mut tracker = IkTracker::new(m, used.len() + coordinate_tasks.len());
     let clamped: Vec<bool> = m
         .coordinates()
         .iter()
@@ -201,14 +206,13 @@ pub fn solve_ik_trial(
                 .any(|o| o.name == c.name && o.clamped)
         })
         .collect();
-    workspace
+    tracker
         .set_bounded(&clamped)
         .map_err(|error| IkTrialError::Solve {
             time: markers.times()[selected[0]],
             error,
         })?;
-    let mut targets = Vec::with_capacity(workspace.max_targets());
-    let mut q = m.default_configuration();
+    let mut targets = Vec::with_capacity(tracker.max_targets());
     let mut frames = Vec::with_capacity(selected.len());
     let mut values = Vec::with_capacity(selected.len() * m.coordinates().len());
     for (done, &f) in selected.iter().enumerate() {
@@ -241,9 +245,10 @@ pub fn solve_ik_trial(
             };
             targets.push(IkTarget::coordinate(id, value).with_weight(2.0 * task.weight));
         }
-        let report = inverse_kinematics(m, &mut workspace, &targets, &q, settings)
+        let report = tracker
+            .solve_frame(m, &targets, settings)
             .map_err(|error| IkTrialError::Solve { time, error })?;
-        q.copy_from_slice(report.q);
+        let q = report.q;
         let errors = &report.target_errors[..markers_used];
         let total_squared_error: f64 = errors.iter().map(|e| e * e).sum();
         values.extend(

@@ -7,10 +7,13 @@
 //!   step on the branch nearest the last (the NotesBook's IPK trajectory).
 //! - [`numerical`]: Levenberg–Marquardt damped least squares for any model and many weighted targets
 //!   at once, with coordinate ranges, on a reusable allocation-free workspace (marker IK).
+//! - [`tracking`]: a sequence of frames (a marker trial), each from the last, restarted from other
+//!   starts when a solution rests on a range bound.
 
 pub mod numerical;
 pub mod path;
 pub mod planar;
+pub mod tracking;
 
 pub use numerical::{
     inverse_kinematics, IkJacobian, IkReport, IkSettings, IkStatus, IkTarget, IkWorkspace,
@@ -20,3 +23,4 @@ pub use planar::{
     planar_ik, ElbowBranch, PlanarBranch, PlanarChain, PlanarIkResult, PlanarLink, PlanarTarget,
     Reachability,
 };
+pub use tracking::{IkTracker, TrackedFrame, MAX_RESTART_INTERVAL};

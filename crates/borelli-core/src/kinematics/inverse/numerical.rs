@@ -141,7 +141,8 @@ impl IkTarget {
         }
     }
 
-    fn weight(&self) -> f64 {
+    /// The target's weight.
+    pub fn weight(&self) -> f64 {
         match self {
             IkTarget::Point { weight, .. }
             | IkTarget::PlanarAngle { weight, .. }
@@ -279,6 +280,7 @@ pub struct IkWorkspace {
     free: Vec<usize>,
     moving: Vec<bool>,
     bounded: Vec<bool>,
+    held: Vec<bool>,
     /// Each degree of freedom's motion-subspace column in ground at the current pose.
     twists: Vec<Motion>,
     /// The moving degrees of freedom each target's rows depend on, target after target
@@ -319,6 +321,7 @@ impl IkWorkspace {
             free: Vec::with_capacity(nv),
             moving: vec![false; nv],
             bounded: vec![true; model.coordinates().len()],
+            held: vec![false; model.coordinates().len()],
             twists: vec![Motion::zero(); nv],
             dofs: Vec::with_capacity(n_targets * nv),
             dof_ranges: Vec::with_capacity(n_targets),
@@ -349,6 +352,22 @@ impl IkWorkspace {
         Ok(())
     }
 
+    /// Which coordinates the solves hold at their start values, as if locked (len: the model's
+    /// coordinates, in coordinate order; a coordinate coupled to a held one follows it); none
+    /// until this is called. Solving a tree joint by joint outward from its root holds the joints
+    /// not reached yet. Errors when the length is not the number of coordinates.
+    pub fn set_held(&mut self, held: &[bool]) -> Result<(), KinematicsError> {
+        if held.len() != self.held.len() {
+            return Err(KinematicsError::WrongLength {
+                what: "held coordinates",
+                expected: self.held.len(),
+                found: held.len(),
+            });
+        }
+        self.held.copy_from_slice(held);
+        Ok(())
+    }
+
     /// Kinematics buffers at the last solve's result: body poses for drawing or marker positions.
     pub fn data(&self) -> &Data {
         &self.data
@@ -357,8 +376,9 @@ impl IkWorkspace {
 
 /// Solves for the configuration that brings `targets` closest in the weighted least-squares sense
 /// (minimizes `½ Σ wᵢ |eᵢ|²`),
-/// starting from `q_start` (len nq; the warm start, e.g. the previous frame). Locked coordinates keep
-/// their `q_start` values; the bounded others are kept inside their ranges. Returns the report, whose `q`
+/// starting from `q_start` (len nq; the warm start, e.g. the previous frame). Locked and held
+/// ([`IkWorkspace::set_held`]) coordinates keep their `q_start` values; the bounded others are
+/// kept inside their ranges. Returns the report, whose `q`
 /// (len nq, rad and m) and slices live in `workspace`; allocates nothing.
 ///
 /// Errors when sizes do not match the workspace, more targets are given than it was made for, an
@@ -414,7 +434,8 @@ pub fn inverse_kinematics<'w>(
     // Free coordinates move; locked ones, and all of them when there are no targets, stay;
     // coupled ones follow the coordinates they are coupled to.
     for (k, c) in model.coordinates().iter().enumerate() {
-        ws.moving[k] = !c.locked && n > 0 && model.coupler_of(CoordinateId(k)).is_none();
+        ws.moving[k] =
+            !c.locked && !ws.held[k] && n > 0 && model.coupler_of(CoordinateId(k)).is_none();
     }
     ws.q.copy_from_slice(q_start);
     project(model, &ws.moving, &ws.bounded, &mut ws.q);
