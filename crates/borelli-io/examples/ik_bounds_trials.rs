@@ -9,10 +9,12 @@
 //!
 //! ```text
 //! cargo run --release -p borelli-io --example ik_bounds_trials -- [--out DIR] [--frames 60]
-//!     [--random 3] [--noisy] [--hamner HAMNER_FOLDER]
+//!     [--random 3] [--noisy] [--only TRIAL] [--hamner HAMNER_FOLDER]
 //! ```
 //!
-//! `HAMNER_FOLDER` defaults to `shared/fixtures/opensim/hamner` beside the checkout.
+//! The trials are three chosen poses, the first `--random` random designs and those that once
+//! stopped on bounds, exact or `--noisy`; `--only random_4_noisy` picks one. `HAMNER_FOLDER`
+//! defaults to `shared/fixtures/opensim/hamner` beside the checkout.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -40,6 +42,7 @@ fn main() -> ExitCode {
 
 struct Options {
     out: Option<PathBuf>,
+    only: Option<String>,
     frames: usize,
     random: usize,
     noisy: bool,
@@ -49,6 +52,7 @@ struct Options {
 fn options() -> Result<Options, String> {
     let mut options = Options {
         out: None,
+        only: None,
         frames: 60,
         random: 3,
         noisy: false,
@@ -67,6 +71,7 @@ fn options() -> Result<Options, String> {
             Some("--frames") => options.frames = count(&value("--frames")?)?,
             Some("--random") => options.random = count(&value("--random")?)?,
             Some("--noisy") => options.noisy = true,
+            Some("--only") => options.only = Some(value("--only")?.display().to_string()),
             _ => return Err(format!("unknown argument {arg:?}")),
         }
     }
@@ -115,7 +120,12 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     };
     let mut unit_weights = setup.marker_tasks.clone();
     unit_weights.iter_mut().for_each(|t| t.weight = 1.0);
-    for trial in synthetic_ik::hamner_trials(&model, options.frames, random, options.noisy) {
+    let trials = match &options.only {
+        Some(name) => vec![synthetic_ik::hamner_trial(&model, name, options.frames)
+            .ok_or_else(|| format!("no trial is named {name}"))?],
+        None => synthetic_ik::hamner_trials(&model, options.frames, random, options.noisy),
+    };
+    for trial in trials {
         if let Some(out) = &options.out {
             let trc = format!("{}.trc", trial.name);
             std::fs::write(out.join(&trc), write_trc(&trial.markers, &trc))?;

@@ -113,6 +113,81 @@ fn noisy_hamner_trials_far_from_the_default_pose_fit_no_worse_than_their_generat
     }
 }
 
+/// OpenSim 4.6's IK at accuracy 1e-7 on synthetic Hamner trials, 60 frames each
+/// (`tests/data/hamner_ik_bounds_opensim.json`, written by `bench/opensim_ik_bounds.py
+/// --write-reference`): its weighted marker error per frame and the generating pose's, both by
+/// OpenSim's kinematics. Borelli's is no larger on any frame. The noisy trials hold the arm
+/// abducted 90°, in gimbal lock, where a warm-started frame used to stop on the shoulder flexion
+/// bound while OpenSim slid along the flexion–rotation valley to a fit up to 3.4e-6 m² better;
+/// on `random_30` OpenSim stops on the bounds itself, 2.2e-3 m² above the generating pose.
+#[test]
+fn synthetic_hamner_trials_fit_no_worse_than_opensim_run_to_convergence() {
+    let Some((model, weights)) = hamner() else {
+        return;
+    };
+    let reference: serde_json::Value =
+        serde_json::from_str(include_str!("data/hamner_ik_bounds_opensim.json")).unwrap();
+    let frames = reference["frames"].as_u64().unwrap() as usize;
+    let trials = reference["trials"].as_object().unwrap();
+    assert!(trials.len() >= 4);
+    let m = &model.model;
+    let mut data = Data::new(m);
+    let tasks = IkTrialTasks {
+        markers: weights.clone(),
+        ..IkTrialTasks::default()
+    };
+    let numbers = |value: &serde_json::Value| -> Vec<f64> {
+        value
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect()
+    };
+    let (mut worst, mut failures) = (f64::NEG_INFINITY, Vec::new());
+    for (name, values) in trials {
+        let trial = synthetic_ik::hamner_trial(&model, name, frames).unwrap();
+        let (theirs, made) = (numbers(&values["opensim"]), numbers(&values["generating"]));
+        assert_eq!(theirs.len(), frames);
+        let solved = solve_ik_trial(
+            &model,
+            &trial.markers,
+            &tasks,
+            &ik_tool_settings(1e-7),
+            |_, _| {},
+        )
+        .unwrap();
+        for f in 0..frames {
+            let q = synthetic_ik::configuration(m, solved.coordinates(f));
+            let ours =
+                synthetic_ik::weighted_squared_error(m, &mut data, &trial.markers, &weights, f, &q);
+            // The same trial, and the two engines' kinematics agree.
+            let generating = synthetic_ik::weighted_squared_error(
+                m,
+                &mut data,
+                &trial.markers,
+                &weights,
+                f,
+                &trial.poses[f],
+            );
+            assert!(
+                (generating - made[f]).abs() < 1e-12,
+                "{name} frame {f}: {generating} against {}",
+                made[f]
+            );
+            worst = worst.max(ours - theirs[f]);
+            if ours > theirs[f] + 1e-9 {
+                failures.push(format!(
+                    "{name} frame {f}: {ours:.4e} m² against OpenSim's {:.4e}",
+                    theirs[f]
+                ));
+            }
+        }
+    }
+    eprintln!("worst frame: {worst:.3e} m² above OpenSim's");
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
 /// OpenSim 4.6 at accuracy 1e-7 (its solution converged) against Borelli at the same accuracy on
 /// the Hamner running trial's first 2 s: no frame's weighted marker error is higher than
 /// OpenSim's, and every coordinate is within 0.02° (0.02 mm) of OpenSim's: OpenSim stops its

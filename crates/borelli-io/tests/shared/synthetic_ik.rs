@@ -147,6 +147,23 @@ pub fn hamner_trials(
         .collect()
 }
 
+/// The trial [`hamner_trials`] names `name` (`arms_raised`, `random_4_noisy`, …), `frames` frames
+/// long; `None` for a name it does not make.
+pub fn hamner_trial(model: &LoadedModel, name: &str, frames: usize) -> Option<SyntheticTrial> {
+    let (base, noisy) = match name.strip_suffix("_noisy") {
+        Some(base) => (base, true),
+        None => (name, false),
+    };
+    let random: Vec<usize> = base
+        .strip_prefix("random_")
+        .and_then(|k| k.parse().ok())
+        .into_iter()
+        .collect();
+    hamner_trials(model, frames, random, noisy)
+        .into_iter()
+        .find(|t| t.name == name)
+}
+
 /// Pelvis standing about 0.95 m up, walking forward slowly, turned to the left.
 fn pelvis(turn: f64) -> Vec<Sway> {
     vec![

@@ -20,9 +20,12 @@
 //!   root's body, then also the joints one level further from ground against the targets on their
 //!   bodies, and so on outward; a limb is then fitted once the body it hangs from is in place,
 //!   instead of swinging against every bound while the pelvis travels to the markers;
-//! - the unbounded solution from the frame's start (the staged pose, for the first frame),
-//!   projected into the box: the basin the free optimum lies in;
-//! - the solution with its coordinates on bounds moved to the middle of their ranges.
+//! - the first frame only: the unbounded solution from the staged pose, projected into the box:
+//!   the basin the free optimum lies in;
+//! - the solution with its coordinates on bounds moved to the middle of their ranges and held
+//!   there while the others fit, then released: the way out of a shoulder pressed against a
+//!   bound in gimbal lock (arm abducted 90°, where its flexion and rotation turn about one axis
+//!   and only their difference is fixed by the markers).
 //!
 //! and the lowest objective is kept (replacing the first solution only when lower by more than a
 //! relative 1e-8, so that a restart that finds the same minimum changes nothing). A frame whose
@@ -322,27 +325,41 @@ impl IkTracker {
                 .solve(model, targets, &self.from, true, settings, iterations)?;
             improved |= self.keep_if_better();
         }
-        // The free optimum's basin, projected into the box (each solve projects its start).
-        restarts += 1;
-        self.solves
-            .solve(model, targets, &self.from, false, settings, iterations)?;
-        self.from.copy_from_slice(&self.solves.trial.q);
-        self.solves
-            .solve(model, targets, &self.from, true, settings, iterations)?;
-        improved |= self.keep_if_better();
-        // The bounds left, from the middle of their ranges.
+        if cold {
+            // The free optimum's basin, projected into the box (each solve projects its start).
+            restarts += 1;
+            self.solves
+                .solve(model, targets, &self.from, false, settings, iterations)?;
+            self.from.copy_from_slice(&self.solves.trial.q);
+            self.solves
+                .solve(model, targets, &self.from, true, settings, iterations)?;
+            improved |= self.keep_if_better();
+        }
+        // The coordinates still on bounds from the middle of their ranges.
         active_bounds(model, &self.solves.bounded, &self.best.q, &mut self.active);
         self.from.copy_from_slice(&self.best.q);
         let mut moved = false;
-        for (c, &side) in model.coordinates().iter().zip(&self.active) {
+        for ((c, &side), held) in model
+            .coordinates()
+            .iter()
+            .zip(&self.active)
+            .zip(self.solves.held.iter_mut())
+        {
             let mid = 0.5 * (c.range[0] + c.range[1]);
+            *held = false;
             if let (Some(i), true) = (c.q_index, side != 0 && mid.is_finite()) {
                 self.from[i] = mid;
+                *held = true;
                 moved = true;
             }
         }
         if moved {
             restarts += 1;
+            // The rest fitted with those held there first, then everything.
+            self.solves
+                .solve(model, targets, &self.from, true, settings, iterations)?;
+            self.from.copy_from_slice(&self.solves.trial.q);
+            self.solves.held.fill(false);
             self.solves
                 .solve(model, targets, &self.from, true, settings, iterations)?;
             improved |= self.keep_if_better();
