@@ -3,13 +3,19 @@
 //! that the bench runs anywhere) and, when the fixtures are beside the checkout, the gait2354
 //! model read without its muscles from memory, the whole `InverseDynamicsTool::from_setup_file` of the walk's ID
 //! setup (files read, coordinates filtered and splined, force plates splined) and the solve of
-//! its 73 frames. `bench/opensim_id.py` times the whole command against OpenSim.
+//! its 73 frames; and the marker IK of the Hamner running trial's first second, every coordinate
+//! clamped. `bench/opensim_id.py` and `bench/opensim_ik.py` time the whole commands against
+//! OpenSim.
 
 use std::path::{Path, PathBuf};
 
 use borelli_io::c3d::C3dSettings;
-use borelli_io::opensim::{read_osim_str_parts, read_storage_str, OsimParts};
+use borelli_io::opensim::{
+    ik_tool_settings, read_ik_setup_file, read_osim_file_parts, read_osim_str_parts,
+    read_storage_str, read_trc_file, solve_ik_trial, IkTrialTasks, OsimParts,
+};
 use borelli_io::tools::InverseDynamicsTool;
+use borelli_io::LoadedModel;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 
 /// A `.mot` of `rows` rows: time and 18 columns of loads in the magnitudes a force plate records.
@@ -85,5 +91,31 @@ fn bench_readers(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench_readers);
+/// Marker IK of the first second of the Hamner running trial (61 frames, 37 weighted markers, 29
+/// free coordinates, all clamped, the forearm rotations resting on their 0° bound) at accuracy
+/// 1e-7: the frames' solves, restarts from other starts included.
+fn bench_bounded_ik(c: &mut Criterion) {
+    let Some(setup) = fixture("hamner/subject02_Setup_IK_accuracy1e-7.xml") else {
+        eprintln!("skipped the Hamner IK bench: no fixtures beside the checkout");
+        return;
+    };
+    let setup = read_ik_setup_file(&setup).unwrap();
+    let model_path = setup.model_file.as_ref().unwrap();
+    let model = LoadedModel::from_osim(
+        read_osim_file_parts(model_path, OsimParts::SKELETON).unwrap(),
+        &model_path.display().to_string(),
+    );
+    let markers = read_trc_file(setup.marker_file.as_ref().unwrap()).unwrap();
+    let tasks = IkTrialTasks {
+        markers: setup.marker_tasks.clone(),
+        time_range: Some((0.0, 1.0)),
+        ..IkTrialTasks::default()
+    };
+    let settings = ik_tool_settings(setup.accuracy);
+    c.bench_function("solve_ik_trial/hamner_running_61_frames", |b| {
+        b.iter(|| solve_ik_trial(&model, &markers, &tasks, &settings, |_, _| {}).unwrap())
+    });
+}
+
+criterion_group!(benches, bench_readers, bench_bounded_ik);
 criterion_main!(benches);
