@@ -82,6 +82,8 @@ pub struct EffortWorkspace {
     x: DVector<f64>,
     curvature: DVector<f64>,
     hessian: DMatrix<f64>,
+    /// The mean squared column norm of the last `A`, the regularization's floor.
+    column_scale: f64,
 }
 
 impl EffortWorkspace {
@@ -97,6 +99,7 @@ impl EffortWorkspace {
             x: DVector::zeros(n),
             curvature: DVector::zeros(n),
             hessian: DMatrix::zeros(rows, rows),
+            column_scale: 1.0,
         }
     }
 
@@ -181,6 +184,7 @@ fn newton(
     }
     let p = exponent;
     let rows = a.nrows();
+    ws.column_scale = (a.norm_squared() / a.ncols().max(1) as f64).max(f64::MIN_POSITIVE);
     let tolerance = RELATIVE_TOLERANCE * b.amax().max(a.amax()).max(1.0);
     let mut g = evaluate(a, b, lower, upper, p, false, ws);
     let mut iterations = 0;
@@ -226,7 +230,8 @@ fn newton(
         let largest = (0..rows)
             .map(|k| ws.hessian[(k, k)])
             .fold(0.0_f64, f64::max);
-        let shift = 1e-12 * largest.max(1e-12);
+        // Where no control is free the step still needs a scale: the columns' own.
+        let shift = 1e-12 * largest.max(ws.column_scale);
         for k in 0..rows {
             ws.hessian[(k, k)] += shift;
         }
@@ -279,9 +284,10 @@ fn evaluate(
         let s = ws.s[j];
         let magnitude = (s.abs() / p).powf(inv);
         let unconstrained = magnitude.copysign(s);
-        let (x, d) = if unconstrained <= lower[j] {
+        // A control exactly on a bound counts as free: the Newton step may move it off.
+        let (x, d) = if unconstrained < lower[j] {
             (lower[j], 0.0)
-        } else if unconstrained >= upper[j] {
+        } else if unconstrained > upper[j] {
             (upper[j], 0.0)
         } else {
             // ψ'(s) = |x| / ((p − 1) |s|), = 1/2 for p = 2.

@@ -1,0 +1,95 @@
+"""The whole gait2354 pipeline — scale, marker IK, ID, static optimization, joint reactions — by
+Borelli and by OpenSim 4.6, each on its own copy of the fixture folder, timed end to end.
+
+Each copy runs the repository's setups unchanged, except that the static optimization and the
+joint reaction read the IK motion the pipeline itself just wrote (the fixture setups read the
+reference one). Borelli runs as five `borelli` processes, OpenSim as its five tools from Python.
+Makes (once) a venv with `pip install opensim`, as bench/opensim_id.py does.
+
+    python3 bench/opensim_pipeline.py [--borelli-only]
+"""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+G = ROOT.parent / "shared" / "fixtures" / "opensim" / "gait2354"
+VENV = Path(os.environ.get("BORELLI_OPENSIM_VENV", Path(tempfile.gettempdir()) / "borelli-opensim-venv"))
+STEPS = [
+    ("scale", "subject01_Setup_Scale.xml"),
+    ("ik", "subject01_Setup_IK.xml"),
+    ("id", "subject01_Setup_InverseDynamics.xml"),
+    ("analyze", "subject01_Setup_StaticOptimization.xml"),
+    ("analyze", "subject01_Setup_JointReaction.xml"),
+]
+
+
+def ensure_venv():
+    """Re-runs this script inside a venv that has OpenSim, making the venv the first time."""
+    if os.environ.get("BORELLI_IN_OPENSIM_VENV") == "1":
+        return
+    python = VENV / "bin" / "python"
+    if not python.exists():
+        subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
+        subprocess.run([str(python), "-m", "pip", "install", "-q", "opensim==4.6"], check=True)
+    env = dict(os.environ, BORELLI_IN_OPENSIM_VENV="1")
+    os.execve(str(python), [str(python), str(Path(__file__).resolve()), *sys.argv[1:]], env)
+
+
+def trial_folder(name):
+    """A copy of the fixture folder whose analyses read the pipeline's own IK motion."""
+    folder = Path(tempfile.mkdtemp(prefix=f"borelli-pipeline-{name}-"))
+    for f in G.iterdir():
+        if f.is_file():
+            shutil.copy(f, folder / f.name)
+    # The pipeline makes these itself.
+    (folder / "subject01_simbody.osim").unlink()
+    for setup in ["subject01_Setup_StaticOptimization.xml", "subject01_Setup_JointReaction.xml"]:
+        text = (folder / setup).read_text()
+        (folder / setup).write_text(text.replace("OutputReference/subject01_walk1_ik.mot", "subject01_walk1_ik.mot"))
+    return folder
+
+
+def borelli(binary):
+    folder = trial_folder("borelli")
+    started = time.perf_counter()
+    for command, setup in STEPS:
+        subprocess.run([str(binary), "--quiet", command, "--setup", setup], cwd=folder, check=True,
+                       stdout=subprocess.DEVNULL)
+    return time.perf_counter() - started, folder
+
+
+def opensim():
+    import opensim as osim
+    folder = trial_folder("opensim")
+    cwd = os.getcwd()
+    os.chdir(folder)
+    started = time.perf_counter()
+    osim.ScaleTool("subject01_Setup_Scale.xml").run()
+    osim.InverseKinematicsTool("subject01_Setup_IK.xml").run()
+    osim.InverseDynamicsTool("subject01_Setup_InverseDynamics.xml").run()
+    osim.AnalyzeTool("subject01_Setup_StaticOptimization.xml").run()
+    osim.AnalyzeTool("subject01_Setup_JointReaction.xml").run()
+    seconds = time.perf_counter() - started
+    os.chdir(cwd)
+    return seconds, folder
+
+
+def main():
+    only_borelli = "--borelli-only" in sys.argv
+    if not only_borelli:
+        ensure_venv()
+    subprocess.run(["cargo", "build", "--release", "-q", "-p", "borelli-cli"], cwd=ROOT, check=True)
+    seconds, folder = borelli(ROOT / "target" / "release" / "borelli")
+    print(f"Borelli, scale → IK → ID → static optimization → joint reactions: {seconds:.2f} s ({folder})")
+    if not only_borelli:
+        theirs, folder = opensim()
+        print(f"OpenSim 4.6, the same five tools: {theirs:.2f} s ({folder}); {theirs / seconds:.0f}× Borelli's time")
+
+
+if __name__ == "__main__":
+    main()
