@@ -79,16 +79,49 @@ def opensim():
     return seconds, folder
 
 
+def read(path):
+    lines = Path(path).read_text().splitlines()
+    start = next(k for k, l in enumerate(lines) if l.strip() == "endheader")
+    labels = lines[start + 1].split("\t")
+    rows = [[float(x) for x in l.split()] for l in lines[start + 2:] if l.strip()]
+    return labels, rows
+
+
+def compare(ours, theirs, relative):
+    """The largest difference of any column (as a share of its range when `relative`), rows by order."""
+    (la, ra), (lb, rb) = read(ours), read(theirs)
+    worst = (0.0, "")
+    for j, label in enumerate(lb[1:], start=1):
+        if label not in la:
+            continue
+        i = la.index(label)
+        column = [r[j] for r in rb]
+        spread = max(column) - min(column) if relative else 1.0
+        d = max(abs(x[i] - y[j]) for x, y in zip(ra, rb))
+        if relative and d < 1e-6:
+            continue
+        value = d / spread if spread > 0 else 0.0
+        if value > worst[0]:
+            worst = (value, label)
+    return worst
+
+
 def main():
     only_borelli = "--borelli-only" in sys.argv
     if not only_borelli:
         ensure_venv()
     subprocess.run(["cargo", "build", "--release", "-q", "-p", "borelli-cli"], cwd=ROOT, check=True)
-    seconds, folder = borelli(ROOT / "target" / "release" / "borelli")
-    print(f"Borelli, scale → IK → ID → static optimization → joint reactions: {seconds:.2f} s ({folder})")
+    seconds, borelli_folder = borelli(ROOT / "target" / "release" / "borelli")
+    print(f"Borelli, scale → IK → ID → static optimization → joint reactions: {seconds:.2f} s ({borelli_folder})")
     if not only_borelli:
         theirs, folder = opensim()
         print(f"OpenSim 4.6, the same five tools: {theirs:.2f} s ({folder}); {theirs / seconds:.0f}× Borelli's time")
+        for name, file, relative in [
+            ("IK motion (deg or m)", "subject01_walk1_ik.mot", False),
+            ("static optimization activations", "ResultsStaticOptimization/subject01_walk1_StaticOptimization_activation.sto", False),
+            ("joint reactions (share of each column's range)", "ResultsJointReaction/subject01_walk1_JointReaction_ReactionLoads.sto", True),
+        ]:
+            print(f"  {name}: largest difference {compare(borelli_folder / file, folder / file, relative)}")
 
 
 if __name__ == "__main__":

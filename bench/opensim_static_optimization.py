@@ -1,7 +1,8 @@
 """Static optimization of the gait2354 walk by OpenSim 4.6 and by Borelli, side by side.
 
-Runs OpenSim's AnalyzeTool on `subject01_Setup_StaticOptimization.xml` as written (its optimizer
-stops at convergence 1e-4) and again at 1e-8, then `borelli analyze --setup` on the same setup;
+Runs OpenSim's AnalyzeTool on `subject01_Setup_StaticOptimization.xml` as written (convergence 1e-4,
+at most 100 optimizer iterations), with 2000 iterations, and at 1e-8, then `borelli analyze
+--setup` on the same setup;
 prints each one's time per frame and the largest differences of activations and actuator forces
 between Borelli and each OpenSim run. Makes (once) a venv with `pip install opensim` and re-runs
 itself there, as bench/opensim_id.py does.
@@ -56,12 +57,12 @@ def largest(a, b, columns):
     return worst
 
 
-def opensim_run(folder, convergence):
+def opensim_run(folder, convergence, iterations):
     import opensim
     setup = Path(folder) / "setup.xml"
     text = (G / "subject01_Setup_StaticOptimization.xml").read_text()
     text = re.sub(r"<optimizer_convergence_criterion>[^<]*<", f"<optimizer_convergence_criterion>{convergence}<", text)
-    text = re.sub(r"<optimizer_max_iterations>[^<]*<", "<optimizer_max_iterations>2000<", text)
+    text = re.sub(r"<optimizer_max_iterations>[^<]*<", f"<optimizer_max_iterations>{iterations}<", text)
     setup.write_text(text)
     cwd = os.getcwd()
     os.chdir(folder)
@@ -89,19 +90,20 @@ def main():
     ours_f = read(work / "borelli" / "subject01_walk1_StaticOptimization_force.sto")
     frames = len(ours_a[1])
     print(f"Borelli: {1e3 * borelli_seconds / frames:.2f} ms per frame (whole process, {frames} frames)")
-    for convergence in ["0.0001", "1e-8"]:
-        folder = work / f"opensim_{convergence}"
+    # As the setup says (1e-4, at most 100 iterations), then with room to converge.
+    for convergence, iterations in [("0.0001", 100), ("0.0001", 2000), ("1e-8", 2000)]:
+        folder = work / f"opensim_{convergence}_{iterations}"
         folder.mkdir()
         for f in work.iterdir():
             if f.is_file():
                 shutil.copy(f, folder / f.name)
         shutil.copytree(work / "OutputReference", folder / "OutputReference")
-        seconds, results = opensim_run(folder, convergence)
+        seconds, results = opensim_run(folder, convergence, iterations)
         theirs_a = read(results / "subject01_walk1_StaticOptimization_activation.sto")
         theirs_f = read(results / "subject01_walk1_StaticOptimization_force.sto")
         muscles = [l for l in ours_a[0][1:] if not (l.endswith("_reserve") or l in ("FX", "FY", "FZ", "MX", "MY", "MZ"))]
         actuators = [l for l in ours_a[0][1:] if l not in muscles]
-        print(f"OpenSim 4.6 at convergence {convergence}: {1e3 * seconds / frames:.1f} ms per frame "
+        print(f"OpenSim 4.6 at convergence {convergence}, at most {iterations} iterations: {1e3 * seconds / frames:.1f} ms per frame "
               f"({seconds / borelli_seconds:.0f}x Borelli's time); largest differences from Borelli: "
               f"activation {largest(ours_a, theirs_a, muscles)}, actuator force {largest(ours_f, theirs_f, actuators)}")
 

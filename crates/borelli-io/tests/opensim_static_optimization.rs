@@ -2,14 +2,14 @@
 //! (`gait2354/OutputReference/opensim46/ResultsStaticOptimization`).
 //!
 //! Each muscle's strength at every frame (its force over its activation) is OpenSim's to 1e-4
-//! relative, and Borelli meets the generalized forces to rounding. OpenSim's optimizer stops at
-//! the setup's `optimizer_convergence_criterion` 1e-4: its controls, put back into the model,
-//! leave accelerations several rad/s² from the motion's, and its cost Σ a² is above Borelli's at
-//! most frames. So the activations are compared within 0.03 (largest difference found 0.026,
-//! psoas_l in swing), forces within 2.5 % of F₀ (found 1.95 %) and the residual and reserve
-//! actuators within 1.5 N or N·m (found 1.35). Run to convergence (1e-8, `bench/opensim_static_optimization.sh`)
-//! OpenSim agrees with Borelli to 0.002 on every actuator, except at the frames where its
-//! optimizer reports a failed restoration.
+//! relative, and Borelli meets the generalized forces to rounding. The stored output is not what
+//! OpenSim 4.6 (the same build, from pip) gives on this setup today: rerun by
+//! `bench/opensim_static_optimization.sh`, OpenSim lands within 0.0067 of Borelli's activations
+//! and 0.00065 N·m of its actuators, but up to 0.026 from the stored activations (psoas_l at
+//! 0.717 s). Its optimizer also stops short: its stored controls, put back into the model, leave
+//! accelerations several rad/s² from the motion's. So the stored activations are compared within
+//! 0.03 (largest difference found 0.026), forces within 2.5 % of F₀ (found 1.95 %) and the
+//! residual and reserve actuators within 1.5 N or N·m (found 1.35).
 
 mod shared;
 

@@ -21,6 +21,7 @@ use borelli_core::motion::Accelerations;
 use serde::Serialize;
 
 use super::inverse_dynamics::read_external_loads;
+use super::static_optimization::analysis_frames;
 use super::{Note, Progress, Tool, ToolError};
 use crate::c3d::C3dSettings;
 use crate::files::{write_atomic, WrittenFile};
@@ -285,12 +286,7 @@ impl Tool for JointReactionTool {
     fn run(&self, progress: &mut dyn FnMut(Progress)) -> Result<JointReactionResults, ToolError> {
         let model = &self.trial.model().model;
         let times = self.trial.times();
-        let frames: Vec<usize> = (0..times.len())
-            .filter(|&f| {
-                self.time_range
-                    .is_none_or(|(a, b)| times[f] >= a - 1e-6 && times[f] <= b + 1e-6)
-            })
-            .collect();
+        let frames: Vec<usize> = analysis_frames(times, self.time_range).collect();
         let labels = self.labels();
         let mut columns = vec![Vec::with_capacity(frames.len()); labels.len()];
         let mut id = self.trial.workspace();

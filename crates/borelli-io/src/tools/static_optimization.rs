@@ -332,16 +332,10 @@ impl StaticOptimizationTool {
         &self.notes
     }
 
-    /// The trial frames solved (indices into [`IdTrial::times`]): the trial's, inside the analysis' range, every `step_interval`-th.
+    /// The trial frames solved (indices into [`IdTrial::times`]): the trial's within the
+    /// analysis' own range ([`analysis_frames`]), every `step_interval`-th.
     pub fn frames(&self) -> Vec<usize> {
-        let times = self.trial.times();
-        let inside = |t: f64| {
-            self.settings
-                .time_range
-                .is_none_or(|(a, b)| t >= a - 1e-6 && t <= b + 1e-6)
-        };
-        (0..times.len())
-            .filter(|&f| inside(times[f]))
+        analysis_frames(self.trial.times(), self.settings.time_range)
             .step_by(self.settings.step_interval)
             .collect()
     }
@@ -630,6 +624,20 @@ impl StaticOptimizationTool {
             })
             .collect()
     }
+}
+
+/// The frames an analysis with its own `range` records among a motion's `times`: as the motion's
+/// own range, from the stamp at or before its start to the stamp at or before its end (OpenSim's
+/// `Storage::findIndex`), so that a resampled motion keeps the stamp just before the start.
+pub(crate) fn analysis_frames(times: &[f64], range: Option<(f64, f64)>) -> std::ops::Range<usize> {
+    let Some((start, end)) = range else {
+        return 0..times.len();
+    };
+    let at_or_before = |t: f64| times.partition_point(|&s| s <= t + 1e-9).saturating_sub(1);
+    if times.is_empty() {
+        return 0..0;
+    }
+    at_or_before(start)..(at_or_before(end) + 1).max(at_or_before(start))
 }
 
 /// Least effort at one frame; an infeasible frame names its coordinates.
