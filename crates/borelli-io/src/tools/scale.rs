@@ -268,6 +268,22 @@ impl ScaleResults {
     }
 }
 
+/// The marker trials read so far: measurements and marker placement usually share one.
+#[derive(Default)]
+struct TrialCache(Vec<(PathBuf, MarkerTable)>);
+
+impl TrialCache {
+    /// The trial at `path`, read the first time it is asked for.
+    fn get(&mut self, path: &Path) -> Result<&MarkerTable, ToolError> {
+        if let Some(k) = self.0.iter().position(|(p, _)| p == path) {
+            return Ok(&self.0[k].1);
+        }
+        let table = read_trc_file(path)?;
+        self.0.push((path.to_path_buf(), table));
+        Ok(&self.0[self.0.len() - 1].1)
+    }
+}
+
 fn invalid(message: String) -> ToolError {
     ToolError::Invalid(message)
 }
@@ -305,12 +321,19 @@ impl Tool for ScaleTool {
         let mut measurements = Vec::new();
         let scaler = self.setup.model_scaler.as_ref().filter(|s| s.apply);
         let mut scaled_text = text.clone();
+        let mut trials = TrialCache::default();
+        let mut scaled_model = None;
         if let Some(scaler) = scaler {
             for step in &scaler.scaling_order {
                 match step {
                     ScalingStep::Measurements => {
-                        measurements =
-                            self.measure(scaler, &generic_model, &mut scales, &mut notes)?;
+                        measurements = self.measure(
+                            scaler,
+                            &generic_model,
+                            &mut scales,
+                            &mut notes,
+                            &mut trials,
+                        )?;
                     }
                     ScalingStep::ManualScale => {
                         for manual in scaler.manual_scales.iter().filter(|m| m.apply) {
@@ -334,12 +357,17 @@ impl Tool for ScaleTool {
             let scaled = read_osim_str(&geometry, &origin)?;
             let ratios = muscle_ratios(&generic_model, &scaled.model, &mut notes)?;
             scaled_text = scale_muscle_lengths(&geometry, &origin, &ratios)?;
+            // Its skeleton and markers are the written model's: only muscle lengths change after.
+            scaled_model = Some(scaled);
         } else {
             notes.push(Note(
                 "the setup's ModelScaler is absent or not applied: the model is not scaled".into(),
             ));
         }
-        let scaled_model = read_osim_str_parts(&scaled_text, &origin, OsimParts::SKELETON)?;
+        let scaled_model = match scaled_model {
+            Some(model) => model,
+            None => read_osim_str_parts(&scaled_text, &origin, OsimParts::SKELETON)?,
+        };
         let bodies = body_names
             .iter()
             .map(|name| {
@@ -360,8 +388,14 @@ impl Tool for ScaleTool {
         let (static_pose, placed_model, placed_markers) = match placer {
             Some(placer) => {
                 let loaded = LoadedModel::from_osim(scaled_model, &origin);
-                let (pose, placed, markers) =
-                    self.place(placer, &loaded, &scaled_text, &origin, &mut notes)?;
+                let (pose, placed, markers) = self.place(
+                    placer,
+                    &loaded,
+                    &scaled_text,
+                    &origin,
+                    &mut notes,
+                    &mut trials,
+                )?;
                 (Some(pose), Some(placed), markers)
             }
             None => (None, None, Vec::new()),
@@ -526,6 +560,7 @@ impl ScaleTool {
         model: &Model,
         scales: &mut BodyScales,
         notes: &mut Vec<Note>,
+        trials: &mut TrialCache,
     ) -> Result<Vec<MeasurementResult>, ToolError> {
         let applied: Vec<_> = scaler.measurements.iter().filter(|m| m.apply).collect();
         if applied.is_empty() {
@@ -534,7 +569,7 @@ impl ScaleTool {
         let marker_file = scaler.marker_file.as_ref().ok_or_else(|| {
             invalid("the ModelScaler applies measurements but names no <marker_file>".into())
         })?;
-        let markers = read_trc_file(marker_file)?;
+        let markers = trials.get(marker_file)?;
         let range = scaler.time_range.ok_or_else(|| {
             invalid("the ModelScaler applies measurements but has no <time_range>".into())
         })?;
@@ -622,11 +657,12 @@ impl ScaleTool {
         text: &str,
         origin: &str,
         notes: &mut Vec<Note>,
+        trials: &mut TrialCache,
     ) -> Result<(StaticPose, String, Vec<MarkerDefinition>), ToolError> {
         let marker_file = placer.marker_file.as_ref().ok_or_else(|| {
             invalid("the MarkerPlacer is applied but names no <marker_file>".into())
         })?;
-        let trial = read_trc_file(marker_file)?;
+        let trial = trials.get(marker_file)?;
         if trial.frame_count() == 0 {
             return Err(invalid(format!("{}: no frames", marker_file.display())));
         }
