@@ -17,18 +17,16 @@ use borelli_core::dynamics::{aba, joint_reaction, rnea, ReactionBody};
 use borelli_core::kinematics::{forward_kinematics, visit_muscle_pulls};
 use borelli_core::loads::{Actuator, ExternalLoad, LoadFrame};
 use borelli_core::model::{BodyId, Data, JointId, MuscleId};
-use borelli_core::motion::Accelerations;
 use serde::Serialize;
 
-use super::inverse_dynamics::read_external_loads;
+use super::analyze_setup::AnalyzeInputs;
 use super::static_optimization::analysis_frames;
 use super::{Note, Progress, Tool, ToolError};
 use crate::c3d::C3dSettings;
 use crate::files::{write_atomic, WrittenFile};
-use crate::model_source::{load_model, LoadedModel, ModelOptions};
+use crate::model_source::LoadedModel;
 use crate::opensim::{
-    read_actuators_file, read_analyze_setup_file, read_storage_file, write_storage, Analysis,
-    IdTrial, IdTrialSettings, LoadData, Table,
+    read_storage_file, write_storage, Analysis, IdTrial, IdTrialSettings, LoadData, Table,
 };
 
 /// The frame a reaction is expressed in.
@@ -84,48 +82,34 @@ impl JointReactionTool {
         forces: Option<&Path>,
         c3d: &C3dSettings,
     ) -> Result<Self, ToolError> {
-        let setup = read_analyze_setup_file(path)?;
-        let Some(analysis) = setup.analyses.iter().find_map(|a| match a {
+        let inputs = AnalyzeInputs::read(path, c3d)?;
+        let Some(analysis) = inputs.setup.analyses.iter().find_map(|a| match a {
             Analysis::JointReaction(jr) => Some(jr.clone()),
             _ => None,
         }) else {
-            return Err(ToolError::Invalid(format!(
-                "{}: the AnalyzeTool runs {}, not a <JointReaction>",
-                path.display(),
-                setup.analysis_tags().join(", ")
-            )));
+            return Err(inputs.lacks(path, "JointReaction"));
         };
-        let missing = |what| ToolError::MissingSetting {
-            setup: path.display().to_string(),
-            what,
-        };
-        let model_file = setup
-            .model_file
-            .clone()
-            .ok_or_else(|| missing("<model_file>"))?;
-        let coordinates_file = setup
-            .coordinates_file
-            .clone()
-            .ok_or_else(|| missing("<coordinates_file>"))?;
         let forces_file = match forces {
             Some(file) => file.to_path_buf(),
             None => analysis
                 .forces_file
                 .clone()
-                .ok_or_else(|| missing("<forces_file> in its <JointReaction>"))?,
+                .ok_or_else(|| ToolError::MissingSetting {
+                    setup: path.display().to_string(),
+                    what: "<forces_file> in its <JointReaction>",
+                })?,
         };
-        let model = load_model(&model_file.display().to_string(), &ModelOptions::default())?;
-        let table = read_storage_file(&coordinates_file)?;
         let forces_table = read_storage_file(&forces_file)?;
-        let loads = setup
-            .external_loads_file
-            .as_ref()
-            .map(|file| read_external_loads(file, c3d))
-            .transpose()?;
-        let mut actuators = Vec::new();
-        for file in &setup.force_set_files {
-            actuators.extend(read_actuators_file(file, &model.model)?.actuators);
-        }
+        let AnalyzeInputs {
+            setup,
+            model,
+            coordinates,
+            coordinates_origin,
+            loads,
+            actuators,
+            trial_settings,
+            ..
+        } = inputs;
         let requests = requests(
             &model,
             &analysis.joint_names,
@@ -133,17 +117,12 @@ impl JointReactionTool {
             &analysis.express_in_frame,
         )
         .map_err(|e| ToolError::Invalid(format!("{}: {e}", path.display())))?;
-        let settings = IdTrialSettings {
-            lowpass_cutoff: setup.lowpass_cutoff_frequency_for_coordinates,
-            time_range: setup.time_range,
-            accelerations: Accelerations::OfSplinedSpeeds,
-        };
         let mut tool = Self::new(
             model,
-            &table,
-            &coordinates_file.display().to_string(),
+            &coordinates,
+            &coordinates_origin,
             loads,
-            settings,
+            trial_settings,
             actuators,
             forces_table,
             &forces_file.display().to_string(),

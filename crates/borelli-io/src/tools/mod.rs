@@ -40,6 +40,7 @@
 //! ([`muscle_method`]), their state by coordinate names ([`coordinates`]); their serialized
 //! results give angles in degrees under names that say so ([`units`]).
 
+mod analyze_setup;
 pub mod anatomy;
 pub mod anthropometry;
 pub mod c3d_conversion;

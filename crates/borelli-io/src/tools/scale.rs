@@ -573,7 +573,7 @@ impl ScaleTool {
         let range = scaler.time_range.ok_or_else(|| {
             invalid("the ModelScaler applies measurements but has no <time_range>".into())
         })?;
-        let frames = frames_enclosing(&markers, range);
+        let frames = frames_enclosing(markers, range);
         if frames.is_empty() {
             return Err(invalid(format!(
                 "{}: no frame lies in the ModelScaler's time range {} to {} s",
@@ -671,7 +671,7 @@ impl ScaleTool {
         let range = placer
             .time_range
             .map(|(a, b)| (a.max(times[0]), b.min(times[times.len() - 1])));
-        let frames = frames_in(&trial, range);
+        let frames = frames_in(trial, range);
         if frames.is_empty() {
             let (a, b) = range.unwrap_or((f64::NAN, f64::NAN));
             return Err(invalid(format!(
@@ -686,7 +686,7 @@ impl ScaleTool {
         // `TimeSeriesTable::averageRow`) but moves the markers onto the mean of the frames
         // enclosing it (its `MarkerData::averageFrames`).
         let enclosing = match range {
-            Some(r) => frames_enclosing(&trial, r),
+            Some(r) => frames_enclosing(trial, r),
             None => frames.clone(),
         };
         let mean = |frames: &[usize], k: usize| {

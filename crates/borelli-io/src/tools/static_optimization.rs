@@ -31,7 +31,6 @@ use std::time::Instant;
 use borelli_core::kinematics::{forward_kinematics, moment_arms, muscle_length};
 use borelli_core::loads::Actuator;
 use borelli_core::model::{Data, Model, MuscleId};
-use borelli_core::motion::Accelerations;
 use borelli_core::muscle::{rigid_tendon_equilibrium, CurveSet, MuscleTendonEquilibrium};
 use borelli_core::statics::solvers::{
     minimize_effort, nnls, EffortError, EffortWorkspace, NnlsWorkspace,
@@ -39,14 +38,13 @@ use borelli_core::statics::solvers::{
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
-use super::inverse_dynamics::read_external_loads;
+use super::analyze_setup::AnalyzeInputs;
 use super::{Note, Progress, Tool, ToolError};
 use crate::c3d::C3dSettings;
 use crate::files::{write_atomic, WrittenFile};
-use crate::model_source::{load_model, LoadedModel, ModelOptions};
+use crate::model_source::LoadedModel;
 use crate::opensim::{
-    read_actuators_file, read_analyze_setup_file, read_storage_file, write_storage, Analysis,
-    IdTrial, IdTrialSettings, IdWorkspace, LoadData, Table,
+    write_storage, Analysis, IdTrial, IdTrialSettings, IdWorkspace, LoadData, Table,
 };
 
 /// Which muscle-force method solves each frame.
@@ -123,55 +121,13 @@ impl StaticOptimizationTool {
     /// ExternalLoads, force sets, time range, low-pass cutoff, exponent, muscle physiology, step
     /// interval, relative paths against its folder; results to its `<results_directory>`.
     pub fn from_setup_file(path: &Path, c3d: &C3dSettings) -> Result<Self, ToolError> {
-        let setup = read_analyze_setup_file(path)?;
-        let Some(analysis) = setup.analyses.iter().find_map(|a| match a {
+        let inputs = AnalyzeInputs::read(path, c3d)?;
+        let Some(analysis) = inputs.setup.analyses.iter().find_map(|a| match a {
             Analysis::StaticOptimization(so) => Some(so.clone()),
             _ => None,
         }) else {
-            return Err(ToolError::Invalid(format!(
-                "{}: the AnalyzeTool runs {}, not a <StaticOptimization>",
-                path.display(),
-                setup.analysis_tags().join(", ")
-            )));
+            return Err(inputs.lacks(path, "StaticOptimization"));
         };
-        let missing = |what| ToolError::MissingSetting {
-            setup: path.display().to_string(),
-            what,
-        };
-        let model_file = setup
-            .model_file
-            .clone()
-            .ok_or_else(|| missing("<model_file>"))?;
-        let coordinates_file = setup
-            .coordinates_file
-            .clone()
-            .ok_or_else(|| missing("<coordinates_file>"))?;
-        let model = load_model(&model_file.display().to_string(), &ModelOptions::default())?;
-        let table = read_storage_file(&coordinates_file)?;
-        let loads = setup
-            .external_loads_file
-            .as_ref()
-            .map(|file| read_external_loads(file, c3d))
-            .transpose()?;
-        let mut actuators = Vec::new();
-        let mut notes = Vec::new();
-        for file in &setup.force_set_files {
-            let set = read_actuators_file(file, &model.model)?;
-            if !set.skipped.is_empty() {
-                notes.push(Note(format!(
-                    "{}: {} not applied (Borelli applies CoordinateActuator, PointActuator and TorqueActuator)",
-                    file.display(),
-                    set.skipped.join(", ")
-                )));
-            }
-            actuators.extend(set.actuators);
-        }
-        if setup.replace_force_set {
-            notes.push(Note(
-                "replace_force_set is true: the model's muscles still take part, as the force sets hold none"
-                    .into(),
-            ));
-        }
         let settings = StaticOptimizationSettings {
             method: TrialMethod::LeastEffort {
                 exponent: analysis.activation_exponent,
@@ -180,15 +136,20 @@ impl StaticOptimizationTool {
             step_interval: analysis.step_interval,
             time_range: analysis.time_range,
         };
-        let trial_settings = IdTrialSettings {
-            lowpass_cutoff: setup.lowpass_cutoff_frequency_for_coordinates,
-            time_range: setup.time_range,
-            accelerations: Accelerations::OfSplinedSpeeds,
-        };
+        let AnalyzeInputs {
+            setup,
+            model,
+            coordinates,
+            coordinates_origin,
+            loads,
+            actuators,
+            notes,
+            trial_settings,
+        } = inputs;
         let mut tool = Self::new(
             model,
-            &table,
-            &coordinates_file.display().to_string(),
+            &coordinates,
+            &coordinates_origin,
             loads,
             trial_settings,
             actuators,
