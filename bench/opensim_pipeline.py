@@ -18,7 +18,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 G = ROOT.parent / "shared" / "fixtures" / "opensim" / "gait2354"
-VENV = Path(os.environ.get("BORELLI_OPENSIM_VENV", Path(tempfile.gettempdir()) / "borelli-opensim-venv"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from opensim_venv import ensure_venv  # noqa: E402
+
 STEPS = [
     ("scale", "subject01_Setup_Scale.xml"),
     ("ik", "subject01_Setup_IK.xml"),
@@ -26,18 +28,6 @@ STEPS = [
     ("analyze", "subject01_Setup_StaticOptimization.xml"),
     ("analyze", "subject01_Setup_JointReaction.xml"),
 ]
-
-
-def ensure_venv():
-    """Re-runs this script inside a venv that has OpenSim, making the venv the first time."""
-    if os.environ.get("BORELLI_IN_OPENSIM_VENV") == "1":
-        return
-    python = VENV / "bin" / "python"
-    if not python.exists():
-        subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
-        subprocess.run([str(python), "-m", "pip", "install", "-q", "opensim==4.6"], check=True)
-    env = dict(os.environ, BORELLI_IN_OPENSIM_VENV="1")
-    os.execve(str(python), [str(python), str(Path(__file__).resolve()), *sys.argv[1:]], env)
 
 
 def trial_folder(name):
@@ -109,7 +99,7 @@ def compare(ours, theirs, relative):
 def main():
     only_borelli = "--borelli-only" in sys.argv
     if not only_borelli:
-        ensure_venv()
+        ensure_venv(__file__)
     subprocess.run(["cargo", "build", "--release", "-q", "-p", "borelli-cli"], cwd=ROOT, check=True)
     seconds, borelli_folder = borelli(ROOT / "target" / "release" / "borelli")
     print(f"Borelli, scale → IK → ID → static optimization → joint reactions: {seconds:.2f} s ({borelli_folder})")

@@ -18,19 +18,8 @@ import tempfile
 import time
 from pathlib import Path
 
-VENV = Path(os.environ.get("BORELLI_OPENSIM_VENV", Path(tempfile.gettempdir()) / "borelli-opensim-venv"))
-
-
-def ensure_venv():
-    """Re-runs this script inside a venv that has OpenSim, making the venv the first time."""
-    if os.environ.get("BORELLI_IN_OPENSIM_VENV") == "1":
-        return
-    python = VENV / "bin" / "python"
-    if not python.exists():
-        subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
-        subprocess.run([str(python), "-m", "pip", "install", "-q", "opensim==4.6"], check=True)
-    env = dict(os.environ, BORELLI_IN_OPENSIM_VENV="1")
-    os.execve(str(python), [str(python), str(Path(__file__).resolve()), *sys.argv[1:]], env)
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from opensim_venv import ensure_venv  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 G = ROOT.parent / "shared" / "fixtures" / "opensim" / "gait2354"
@@ -74,7 +63,7 @@ def opensim_run(folder, convergence, iterations):
 
 
 def main():
-    ensure_venv()
+    ensure_venv(__file__)
     work = Path(tempfile.mkdtemp(prefix="borelli-so-"))
     for name in ["subject01_simbody.osim", "gait2354_CMC_Actuators.xml", "subject01_walk1_grf.xml", "subject01_walk1_grf.mot"]:
         shutil.copy(G / name, work / name)

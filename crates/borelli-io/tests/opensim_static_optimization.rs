@@ -153,3 +153,32 @@ fn the_notesbook_methods_run_over_the_same_trial_and_meet_the_generalized_forces
         }
     }
 }
+
+#[test]
+fn without_its_residuals_and_reserves_the_walk_is_infeasible_naming_the_coordinates() {
+    let Some(setup) =
+        shared::shared_file("fixtures/opensim/gait2354/subject01_Setup_StaticOptimization.xml")
+    else {
+        return;
+    };
+    let folder = setup.parent().unwrap().display().to_string();
+    let mut text = std::fs::read_to_string(&setup).unwrap().replace(
+        "<force_set_files>gait2354_CMC_Actuators.xml</force_set_files>",
+        "<force_set_files></force_set_files>",
+    );
+    for file in [
+        "subject01_simbody.osim",
+        "subject01_walk1_grf.xml",
+        "OutputReference/subject01_walk1_ik.mot",
+    ] {
+        text = text.replace(&format!(">{file}<"), &format!(">{folder}/{file}<"));
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("no_reserves.xml");
+    std::fs::write(&path, text).unwrap();
+    let tool = StaticOptimizationTool::from_setup_file(&path, &C3dSettings::default());
+    let e = tool.unwrap().run(&mut |_| {}).unwrap_err().to_string();
+    // The pelvis' translations carry the ground reactions, which no muscle can.
+    assert!(e.contains("pelvis_ty"), "{e}");
+    assert!(e.contains("add reserve actuators"), "{e}");
+}

@@ -229,29 +229,6 @@ impl IdTrial {
         frame: usize,
         workspace: &'w mut IdWorkspace,
     ) -> Result<&'w [f64], IdTrialError> {
-        self.solve_one(frame, workspace, None)
-    }
-
-    /// [`IdTrial::solve_frame`] with more loads: `more(workspace data, loads)` is called with the
-    /// frame's poses placed (forward kinematics done at its q, in `data`) and may push loads
-    /// (muscle and actuator forces) after the external ones; they stay in the workspace's loads
-    /// until the next frame.
-    pub fn solve_frame_with<'w>(
-        &self,
-        frame: usize,
-        workspace: &'w mut IdWorkspace,
-        mut more: impl FnMut(&mut Data, &mut Vec<ExternalLoad>) -> Result<(), KinematicsError>,
-    ) -> Result<&'w [f64], IdTrialError> {
-        self.solve_one(frame, workspace, Some(&mut more))
-    }
-
-    /// One frame, with the loads `more` adds when given.
-    fn solve_one<'w>(
-        &self,
-        frame: usize,
-        workspace: &'w mut IdWorkspace,
-        more: Option<&mut LoadsHook>,
-    ) -> Result<&'w [f64], IdTrialError> {
         let time = self.motion.times()[frame];
         let dynamics = |error| IdTrialError::Dynamics { time, error };
         let ws = workspace;
@@ -286,11 +263,6 @@ impl IdTrial {
                     }),
                 }
             })?;
-        }
-        ws.loads.truncate(self.load_bodies.len());
-        if let Some(more) = more {
-            forward_kinematics(model, &mut ws.data, &ws.q).map_err(dynamics)?;
-            more(&mut ws.data, &mut ws.loads).map_err(dynamics)?;
         }
         rnea(model, &mut ws.data, &ws.q, &ws.v, &ws.a, &ws.loads).map_err(dynamics)
     }
@@ -388,21 +360,11 @@ impl IdWorkspace {
         (&self.q, &self.v, &self.a)
     }
 
-    /// The loads of the last solved frame: the external ones, then any added.
+    /// The external loads of the last solved frame, on their bodies.
     pub fn loads(&self) -> &[ExternalLoad] {
         &self.loads
     }
-
-    /// The model's buffers after the last solved frame: every joint's transmitted wrench
-    /// ([`borelli_core::dynamics::joint_wrench`]).
-    pub fn data(&self) -> &Data {
-        &self.data
-    }
 }
-
-/// What adds loads to a frame: called with the frame's poses in the data.
-type LoadsHook<'h> =
-    dyn FnMut(&mut Data, &mut Vec<ExternalLoad>) -> Result<(), KinematicsError> + 'h;
 
 /// How the dynamics can take a load on `[body, axes, point]` as it is given, without the
 /// bodies' poses: axes of the body or of ground with the point on the body (or no point), or

@@ -272,6 +272,7 @@ impl Tool for JointReactionTool {
         let mut data = Data::new(model);
         let mut loads: Vec<ExternalLoad> = Vec::new();
         let mut tau = vec![0.0; model.nv()];
+        let mut accelerations = vec![0.0; model.nv()];
         let mut kept_times = Vec::with_capacity(frames.len());
         let started = Instant::now();
         for (done, &frame) in frames.iter().enumerate() {
@@ -299,14 +300,14 @@ impl Tool for JointReactionTool {
             };
             for &(muscle, column) in &self.forces.muscles {
                 let tension = force(column)?;
-                let name = &model.muscle(muscle).name;
                 visit_muscle_pulls(
                     model,
                     &mut data,
                     muscle,
                     |body, point, pull| {
+                        // No label: these loads are never reported, and a name would allocate.
                         loads.push(ExternalLoad {
-                            label: name.clone(),
+                            label: String::new(),
                             body,
                             point: *point,
                             force: pull * tension,
@@ -327,11 +328,9 @@ impl Tool for JointReactionTool {
                     None => actuator.push_loads(f, &data, &mut loads),
                 }
             }
-            let a = aba(model, &mut data, q, v, &tau, &loads)
-                .map_err(failed)?
-                .to_vec();
-            rnea(model, &mut data, q, v, &a, &loads).map_err(failed)?;
-            forward_kinematics(model, &mut data, q).map_err(failed)?;
+            accelerations
+                .copy_from_slice(aba(model, &mut data, q, v, &tau, &loads).map_err(failed)?);
+            rnea(model, &mut data, q, v, &accelerations, &loads).map_err(failed)?;
             let mut k = 0;
             for request in &self.requests {
                 let r = joint_reaction(model, &data, request.joint, request.on);

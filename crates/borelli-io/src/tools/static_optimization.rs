@@ -361,6 +361,8 @@ impl Tool for StaticOptimizationTool {
             upper[..m].fill(f64::INFINITY);
         }
         let mut effort = EffortWorkspace::new(nv, n);
+        let mut x = DVector::zeros(n);
+        let mut residual = DVector::zeros(nv);
         let mut nnls_ws = NnlsWorkspace::new(nv, n);
         let mut controls = vec![Vec::with_capacity(frames.len()); n];
         let mut forces = vec![Vec::with_capacity(frames.len()); n];
@@ -381,29 +383,32 @@ impl Tool for StaticOptimizationTool {
                 ..
             } = &mut ws;
             let (a, b) = (&*a, &*b);
-            let x: Vec<f64> = match self.settings.method {
+            match self.settings.method {
                 TrialMethod::LeastEffort { exponent } => {
-                    solve_effort(a, b, &lower, &upper, exponent, &mut effort, time, model)?
+                    solve_effort(a, b, &lower, &upper, exponent, &mut effort, time, model)?;
+                    x.copy_from_slice(effort.controls());
                 }
                 TrialMethod::NonNegativeLeastSquares => {
                     // Muscles first (non-negative), actuators free: the columns' order already.
                     let solution = nnls(a, b, m, &mut nnls_ws)
                         .map_err(|e| ToolError::Invalid(format!("at time {time} s: {e}")))?;
-                    solution.x.to_vec()
+                    x.copy_from_slice(solution.x);
                 }
                 TrialMethod::Pseudoinverse => {
+                    // The SVD allocates: this method is for comparison, not for speed.
                     let svd = a.clone().svd(true, true);
                     let tolerance = 1e-12 * svd.singular_values.max();
-                    let x = svd.solve(b, tolerance).map_err(|e| {
+                    let solution = svd.solve(b, tolerance).map_err(|e| {
                         ToolError::Invalid(format!(
                             "at time {time} s: the pseudoinverse failed: {e}"
                         ))
                     })?;
-                    x.iter().copied().collect()
+                    x.copy_from(&solution);
                 }
-            };
-            let xv = DVector::from_column_slice(&x);
-            residuals.push((a * &xv - b).amax());
+            }
+            residual.copy_from(b);
+            residual.gemv(1.0, a, &x, -1.0);
+            residuals.push(residual.amax());
             for i in 0..n {
                 controls[i].push(x[i]);
                 let f = if i < m {
@@ -601,7 +606,8 @@ pub(crate) fn analysis_frames(times: &[f64], range: Option<(f64, f64)>) -> std::
     at_or_before(start)..(at_or_before(end) + 1).max(at_or_before(start))
 }
 
-/// Least effort at one frame; an infeasible frame names its coordinates.
+/// Least effort at one frame, the controls left in `ws`; an infeasible frame names its
+/// coordinates.
 #[allow(clippy::too_many_arguments)]
 fn solve_effort(
     a: &DMatrix<f64>,
@@ -612,7 +618,7 @@ fn solve_effort(
     ws: &mut EffortWorkspace,
     time: f64,
     model: &Model,
-) -> Result<Vec<f64>, ToolError> {
+) -> Result<(), ToolError> {
     let coordinate = |row: usize| {
         model
             .coordinates()
@@ -621,12 +627,12 @@ fn solve_effort(
             .map_or_else(|| format!("degree of freedom {row}"), |c| c.name.clone())
     };
     match minimize_effort(a, b, lower, upper, exponent, ws) {
-        Ok(_) => Ok(ws.controls().to_vec()),
+        Ok(_) => Ok(()),
         Err(EffortError::Infeasible { rows }) => Err(ToolError::Invalid(format!(
-            "at time {time} s no muscle activations within their bounds produce the motion: {} \
-             (add reserve actuators for them)",
+            "at time {time} s no muscle activations within their bounds produce the motion: the \
+             generalized forces fall short (N·m or N) at {} (add reserve actuators for them)",
             rows.iter()
-                .map(|(row, r)| format!("{} short by {:.3}", coordinate(*row), -r))
+                .map(|(row, r)| format!("{} by {:+.3}", coordinate(*row), -r))
                 .collect::<Vec<_>>()
                 .join(", ")
         ))),

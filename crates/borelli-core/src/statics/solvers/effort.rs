@@ -374,15 +374,11 @@ fn check(
     if !(exponent.is_finite() && exponent > 1.0) {
         return Err(EffortError::Exponent(exponent));
     }
-    if let Some((index, &value)) = a
-        .transpose()
-        .iter()
-        .enumerate()
-        .find(|(_, v)| !v.is_finite())
-    {
+    // Column-major storage; the index reported is row-major.
+    if let Some((k, &value)) = a.iter().enumerate().find(|(_, v)| !v.is_finite()) {
         return Err(EffortError::Invalid {
             what: "A",
-            index,
+            index: (k % rows) * n + k / rows,
             value,
         });
     }
